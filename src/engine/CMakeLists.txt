@@ -1,0 +1,36 @@
+# The spline engine: plain C++20 over Eigen, no Qt (a test and the check below enforce it).
+add_library(curves_engine STATIC
+    bezier.cpp
+    analysis.cpp
+    bounds.cpp
+    bspline.cpp
+    chapter_system.cpp
+    chapter_system_graph.cpp
+    chapter_system_spline.cpp
+    curve_kind.cpp
+    curve_spec.cpp
+    flatten.cpp
+    global_spline.cpp
+    knots.cpp
+    local_spline.cpp
+    nearest_point.cpp
+    piecewise_curve.cpp
+    polynomial.cpp
+    polynomial_pieces.cpp
+    spec_error.cpp
+    tridiagonal.cpp
+    validate.cpp
+)
+add_library(curves::engine ALIAS curves_engine)
+target_include_directories(curves_engine PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(curves_engine PUBLIC Eigen3::Eigen PRIVATE curves_warnings)
+target_compile_options(curves_engine PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wconversion -Wsign-conversion>)
+set_target_properties(curves_engine PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+
+# The engine links Eigen and nothing else.
+get_target_property(_engine_links curves_engine LINK_LIBRARIES)
+foreach(_lib IN LISTS _engine_links)
+    if(NOT _lib MATCHES "^(Eigen3::Eigen|\\$<LINK_ONLY:curves_warnings>|curves_warnings)$")
+        message(FATAL_ERROR "curves_engine must link only Eigen, but links ${_lib}")
+    endif()
+endforeach()

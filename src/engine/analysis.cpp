@@ -1,0 +1,70 @@
+#include "engine/analysis.h"
+
+#include <cmath>
+
+namespace curves::engine {
+
+namespace {
+
+// 8-point Gauss-Legendre on [-1, 1]: symmetric nodes and their weights.
+constexpr double glNodes[4] = {0.18343464249564978, 0.525532409916329, 0.7966664774136267,
+                               0.9602898564975362};
+constexpr double glWeights[4] = {0.36268378337836177, 0.31370664587788705, 0.22238103445337434,
+                                 0.10122853629037669};
+constexpr double arcTolerance = 1e-12;
+constexpr int maxArcDepth = 40;
+
+double speedIntegral(const PiecewiseCurve& c, int segment, double a, double b)
+{
+    const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+    double sum = 0.0;
+    for (int k = 0; k < 4; ++k) {
+        const double dt = half * glNodes[k];
+        sum += glWeights[k] * (c.derivative(segment, mid - dt).norm() + c.derivative(segment, mid + dt).norm());
+    }
+    return half * sum;
+}
+
+double adaptiveLength(const PiecewiseCurve& c, int segment, double a, double b, double whole, int depth)
+{
+    const double mid = 0.5 * (a + b);
+    const double left = speedIntegral(c, segment, a, mid), right = speedIntegral(c, segment, mid, b);
+    const double both = left + right;
+    if (depth >= maxArcDepth || std::abs(both - whole) <= arcTolerance * both)
+        return both;
+    return adaptiveLength(c, segment, a, mid, left, depth + 1) +
+           adaptiveLength(c, segment, mid, b, right, depth + 1);
+}
+
+}  // namespace
+
+double curvature(const PiecewiseCurve& curve, int segment, double t)
+{
+    const Vec3 d1 = curve.derivative(segment, t), d2 = curve.secondDerivative(segment, t);
+    const double speed = d1.norm();
+    if (!(speed > 0.0))
+        return 0.0;
+    const double numerator = curve.dimension() == 2 ? d1.x() * d2.y() - d1.y() * d2.x() : d1.cross(d2).norm();
+    const double k = numerator / (speed * speed * speed);
+    return std::isfinite(k) ? k : 0.0;
+}
+
+double arcLength(const PiecewiseCurve& curve, int segment)
+{
+    if (curve.segmentCount() == 0)
+        return 0.0;
+    const double whole = speedIntegral(curve, segment, 0.0, 1.0);
+    if (!(whole > 0.0))
+        return 0.0;
+    return adaptiveLength(curve, segment, 0.0, 1.0, whole, 0);
+}
+
+double arcLength(const PiecewiseCurve& curve)
+{
+    double total = 0.0;
+    for (int s = 0; s < curve.segmentCount(); ++s)
+        total += arcLength(curve, s);
+    return total;
+}
+
+}  // namespace curves::engine

@@ -1,0 +1,40 @@
+#pragma once
+// The input of the engine: a plain value describing one curve. Definitions of every field are
+// the public contract documented in docs/engine.md.
+
+#include "engine/curve_kind.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace curves::engine {
+
+using Vec3 = Eigen::Vector3d;  // 2-D curves keep z = 0
+
+struct EndCondition {
+    enum class Type { Natural, Clamped };
+    Type type = Type::Natural;
+    Vec3 derivative = Vec3::Zero();  // natural kind, clamped: the vector dP/du at the end
+    double slope = 0.0;              // function kind, clamped: the slope dy/dx at the end
+
+    friend bool operator==(const EndCondition&, const EndCondition&) = default;
+};
+
+struct CurveSpec {
+    CurveKind kind = CurveKind::Natural;
+    bool closed = false;
+    int dimension = 2;  // 2 or 3; a 2-D curve has z = 0 everywhere
+    Parameterization parameterization = Parameterization::Uniform;
+    double tension = 0.0;  // cardinal only, in [-1, 1]
+    EndCondition start, end;
+    std::vector<Vec3> points;
+    std::vector<Vec3> tangents;  // hermite only: dP/dt at each point
+
+    friend bool operator==(const CurveSpec&, const CurveSpec&) = default;
+};
+
+// Number of segments the spec defines (contract in docs/engine.md); 0 when too few points.
+[[nodiscard]] int segmentCountFor(const CurveSpec& spec) noexcept;
+
+}  // namespace curves::engine

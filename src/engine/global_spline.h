@@ -1,0 +1,35 @@
+#pragma once
+// The C2 interpolating cubic spline (chapter 14.2-14.4) in O(n): solve for the tangents
+// D_i = dP/du at the knots, then each segment is an exact Hermite piece.
+//
+// Interior rows (Δ_i = p_{i+1} - p_i, h_i the knot interval):
+//   h_i D_{i-1} + 2(h_{i-1} + h_i) D_i + h_{i-1} D_{i+1} = 3(h_i Δ_{i-1}/h_{i-1} + h_{i-1} Δ_i/h_i)
+// natural end 2 D_0 + D_1 = 3 Δ_0/h_0 (P'' = 0); clamped end D_0 = the given derivative;
+// closed curves wrap every index (periodic C2, cyclic solve). Segment i is
+//   {p_i, p_i + h_i D_i / 3, p_{i+1} - h_i D_{i+1} / 3, p_{i+1}}.
+// Requires a spec that passed validate(). Cost O(n) time and memory.
+
+#include "engine/bezier.h"
+
+#include <optional>
+#include <vector>
+
+namespace curves::engine {
+
+// Clamped ends carry a derivative; an empty optional means a natural end (P'' = 0).
+struct EndDerivatives {
+    std::optional<Vec3> start, end;
+};
+
+[[nodiscard]] std::vector<Vec3> splineTangents(const std::vector<Vec3>& points,
+                                               const std::vector<double>& h, bool closed,
+                                               const EndDerivatives& ends);
+
+// The Bézier segments of a `natural` spec (knots from its parameterization).
+[[nodiscard]] std::vector<CubicBezier> naturalSplineSegments(const CurveSpec& spec);
+
+// The Bézier segments of a `function` spec: y(x) with knots h_i = x_{i+1} - x_i; the x controls
+// sit exactly at the thirds of each interval, so x is linear in t.
+[[nodiscard]] std::vector<CubicBezier> functionSplineSegments(const CurveSpec& spec);
+
+}  // namespace curves::engine

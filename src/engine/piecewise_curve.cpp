@@ -1,0 +1,136 @@
+#include "engine/piecewise_curve.h"
+
+#include "engine/global_spline.h"
+#include "engine/validate.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace curves::engine {
+
+namespace {
+
+bool isFinite(const CubicBezier& z)
+{
+    return z.p0.allFinite() && z.c1.allFinite() && z.c2.allFinite() && z.p3.allFinite();
+}
+
+SpecError overflowError()
+{
+    return SpecError{"points", -1,
+                     "the curve cannot be computed: its coordinates overflow (are some points "
+                     "extremely far apart, or extremely close together?)"};
+}
+
+}  // namespace
+
+BuildResult PiecewiseCurve::build(const CurveSpec& spec)
+{
+    if (auto error = validate(spec))
+        return *error;
+    PiecewiseCurve curve;
+    curve.m_kind = spec.kind;
+    curve.m_dimension = spec.dimension;
+    curve.m_closed = spec.closed;
+    curve.m_segmentCount = segmentCountFor(spec);
+    switch (spec.kind) {
+    case CurveKind::Polynomial: curve.buildPolynomial(spec); break;
+    case CurveKind::Function: curve.m_bezier = functionSplineSegments(spec); break;
+    case CurveKind::Natural: curve.m_bezier = naturalSplineSegments(spec); break;
+    default:
+        curve.m_bezier.resize(static_cast<std::size_t>(curve.m_segmentCount));
+        for (int s = 0; s < curve.m_segmentCount; ++s)
+            curve.m_bezier[static_cast<std::size_t>(s)] = localSegment(spec, s);
+    }
+    if (!std::all_of(curve.m_bezier.begin(), curve.m_bezier.end(),
+                     [](const CubicBezier& z) { return isFinite(z); }))
+        return overflowError();
+    return curve;
+}
+
+BuildResult PiecewiseCurve::rebuild(PiecewiseCurve previous, const CurveSpec& spec, int firstPoint,
+                                    int lastPoint)
+{
+    const int n = static_cast<int>(spec.points.size());
+    const bool matches = isLocalKind(spec.kind) && previous.m_kind == spec.kind &&
+                         previous.m_closed == spec.closed && previous.m_dimension == spec.dimension &&
+                         previous.m_segmentCount > 0 && previous.m_segmentCount == segmentCountFor(spec) &&
+                         (spec.kind != CurveKind::Hermite || spec.tangents.size() == spec.points.size());
+    if (!matches)
+        return build(spec);
+    firstPoint = std::clamp(firstPoint, 0, n - 1);
+    lastPoint = std::clamp(lastPoint, firstPoint, n - 1);
+    if (auto error = validatePoints(spec, firstPoint, lastPoint))
+        return *error;
+    const SegmentRange range = segmentsShapedBy(spec, firstPoint, lastPoint);
+    for (int k = 0; k < range.count; ++k) {
+        const int s = (range.first + k) % previous.m_segmentCount;
+        const CubicBezier z = localSegment(spec, s);
+        if (!isFinite(z))
+            return overflowError();
+        previous.m_bezier[static_cast<std::size_t>(s)] = z;
+    }
+    return previous;
+}
+
+int PiecewiseCurve::clampSegment(int segment) const noexcept
+{
+    return std::clamp(segment, 0, std::max(m_segmentCount - 1, 0));
+}
+
+std::span<const CubicBezier> PiecewiseCurve::segmentPieces(int segment) const
+{
+    if (m_segmentCount == 0)
+        return {};
+    const auto s = static_cast<std::size_t>(clampSegment(segment));
+    if (m_pieceStart.empty())
+        return {m_bezier.data() + s, 1};
+    const auto first = static_cast<std::size_t>(m_pieceStart[s]);
+    const auto last = static_cast<std::size_t>(m_pieceStart[s + 1]);
+    return {m_bezier.data() + first, last - first};
+}
+
+Vec3 PiecewiseCurve::point(int segment, double t) const
+{
+    if (m_segmentCount == 0)
+        return Vec3::Zero();
+    const auto s = static_cast<std::size_t>(clampSegment(segment));
+    t = std::clamp(t, 0.0, 1.0);
+    if (m_kind == CurveKind::Polynomial) {
+        const double x = std::lerp(m_knotX[s], m_knotX[s + 1], t);
+        return Vec3(x, m_polynomial.value(x), 0.0);
+    }
+    Vec3 p = m_bezier[s].point(t);
+    if (m_kind == CurveKind::Function)
+        p.x() = std::lerp(m_bezier[s].p0.x(), m_bezier[s].p3.x(), t);
+    return p;
+}
+
+Vec3 PiecewiseCurve::derivative(int segment, double t) const
+{
+    if (m_segmentCount == 0)
+        return Vec3::Zero();
+    const auto s = static_cast<std::size_t>(clampSegment(segment));
+    t = std::clamp(t, 0.0, 1.0);
+    if (m_kind == CurveKind::Polynomial) {
+        const double h = m_knotX[s + 1] - m_knotX[s];
+        return Vec3(h, h * m_polynomial.derivative(std::lerp(m_knotX[s], m_knotX[s + 1], t)), 0.0);
+    }
+    return m_bezier[s].derivative(t);
+}
+
+Vec3 PiecewiseCurve::secondDerivative(int segment, double t) const
+{
+    if (m_segmentCount == 0)
+        return Vec3::Zero();
+    const auto s = static_cast<std::size_t>(clampSegment(segment));
+    t = std::clamp(t, 0.0, 1.0);
+    if (m_kind == CurveKind::Polynomial) {
+        const double h = m_knotX[s + 1] - m_knotX[s];
+        const double x = std::lerp(m_knotX[s], m_knotX[s + 1], t);
+        return Vec3(0.0, h * h * m_polynomial.secondDerivative(x), 0.0);
+    }
+    return m_bezier[s].secondDerivative(t);
+}
+
+}  // namespace curves::engine

@@ -1,0 +1,77 @@
+#pragma once
+// A solved curve: build once from a validated spec, query many times (const). Every kind is
+// held as cubic Bézier pieces, the one geometry that painting and every exporter draw:
+//  - exact for all kinds but the polynomial above degree 3, which is approximated piecewise
+//    within approximationTolerance() of the curve's size and flagged (isExact() == false);
+//  - point()/derivative() are always exact: the polynomial kind evaluates its barycentric form,
+//    graph kinds give x = x_i + t (x_{i+1} - x_i) exactly (docs/engine.md, "Segments").
+// No value here is ever NaN or infinite: build() refuses a spec whose solution overflows.
+
+#include "engine/bezier.h"
+#include "engine/local_spline.h"
+#include "engine/polynomial.h"
+#include "engine/spec_error.h"
+
+#include <span>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace curves::engine {
+
+class PiecewiseCurve;
+using BuildResult = std::variant<PiecewiseCurve, SpecError>;
+
+class PiecewiseCurve {
+public:
+    PiecewiseCurve() = default;  // an empty curve: no segments
+
+    // Validates, solves (O(n) for every kind but the O(n²) polynomial) and converts to Bézier.
+    [[nodiscard]] static BuildResult build(const CurveSpec& spec);
+
+    // After points (or tangents) [firstPoint, lastPoint] of a local-kind spec changed, and
+    // nothing else: recomputes only segmentsShapedBy() those points, reusing `previous`.
+    // Falls back to build() for global kinds or when the previous curve does not match.
+    [[nodiscard]] static BuildResult rebuild(PiecewiseCurve previous, const CurveSpec& spec,
+                                             int firstPoint, int lastPoint);
+
+    [[nodiscard]] CurveKind kind() const noexcept { return m_kind; }
+    [[nodiscard]] int dimension() const noexcept { return m_dimension; }
+    [[nodiscard]] bool closed() const noexcept { return m_closed; }
+    [[nodiscard]] int segmentCount() const noexcept { return m_segmentCount; }
+    [[nodiscard]] bool isExact() const noexcept { return m_pieceStart.empty(); }
+    // Largest distance of the drawn pieces from the exact curve (0 when exact).
+    [[nodiscard]] double approximationError() const noexcept { return m_approximationError; }
+    // The tolerance the polynomial approximation was built to, relative to the points' extent.
+    static constexpr double approximationTolerance = 1e-7;
+
+    // Exact evaluation at (segment, t), t in [0, 1]; out-of-range arguments are clamped.
+    [[nodiscard]] Vec3 point(int segment, double t) const;
+    [[nodiscard]] Vec3 derivative(int segment, double t) const;        // dP/dt
+    [[nodiscard]] Vec3 secondDerivative(int segment, double t) const;  // d²P/dt²
+
+    // The drawing geometry in curve order: one piece per segment when exact.
+    [[nodiscard]] const std::vector<CubicBezier>& bezier() const noexcept { return m_bezier; }
+    // The pieces that draw one segment.
+    [[nodiscard]] std::span<const CubicBezier> segmentPieces(int segment) const;
+
+    // Advice for the user that is not an error ("a degree-9 polynomial oscillates ...").
+    [[nodiscard]] const std::vector<std::string>& warnings() const noexcept { return m_warnings; }
+
+private:
+    void buildPolynomial(const CurveSpec& spec);
+    [[nodiscard]] int clampSegment(int segment) const noexcept;
+
+    CurveKind m_kind = CurveKind::Natural;
+    int m_dimension = 2;
+    bool m_closed = false;
+    int m_segmentCount = 0;
+    std::vector<CubicBezier> m_bezier;
+    std::vector<int> m_pieceStart;  // polynomial above degree 3: first piece of each segment, + end
+    BarycentricPolynomial m_polynomial;  // polynomial kind only
+    std::vector<double> m_knotX;         // polynomial kind: the nodes x_i
+    double m_approximationError = 0.0;
+    std::vector<std::string> m_warnings;
+};
+
+}  // namespace curves::engine

@@ -1,0 +1,24 @@
+#include "engine/spec_error.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace curves::engine {
+
+std::string SpecError::describe() const
+{
+    return field.empty() ? message : field + ": " + message;
+}
+
+std::string formatNumber(double value)
+{
+    if (std::isnan(value))
+        return "nan";
+    if (std::isinf(value))
+        return value > 0 ? "inf" : "-inf";
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, result.ptr);
+}
+
+}  // namespace curves::engine

@@ -1,0 +1,221 @@
+#include "engine/validate.h"
+
+#include "engine/knots.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace curves::engine {
+
+namespace {
+
+using std::to_string;
+
+std::string pointField(int i)
+{
+    return "points[" + to_string(i) + "]";
+}
+
+SpecError pointError(int i, std::string message)
+{
+    return SpecError{pointField(i), i, std::move(message)};
+}
+
+bool isFinite(const Vec3& v)
+{
+    return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+// "y is not a finite number (nan)" for the first bad component.
+std::string nonFiniteMessage(const Vec3& v)
+{
+    static constexpr const char* axes[] = {"x", "y", "z"};
+    for (int a = 0; a < 3; ++a)
+        if (!std::isfinite(v[a]))
+            return std::string(axes[a]) + " is not a finite number (" + formatNumber(v[a]) + ")";
+    return {};
+}
+
+std::string countText(int count, const char* what)
+{
+    return to_string(count) + " " + what + (count == 1 ? "" : "s");
+}
+
+std::string article(CurveKind kind, bool closed)
+{
+    return std::string(closed ? "a closed " : "an open ") + std::string(kindTitle(kind));
+}
+
+std::optional<SpecError> checkPointCount(const CurveSpec& spec)
+{
+    const int n = static_cast<int>(spec.points.size());
+    const int least = minimumPoints(spec.kind, spec.closed);
+    if (spec.kind == CurveKind::Bezier) {
+        const bool fits = spec.closed ? n % 3 == 0 : n % 3 == 1;
+        if (n < least || !fits) {
+            const std::string rule = spec.closed ? "3k points (3, 6, 9, ...)" : "3k+1 points (4, 7, 10, ...)";
+            return SpecError{"points", -1,
+                             article(spec.kind, spec.closed) + " needs " + rule +
+                                 ": anchor, control, control, anchor, ...; got " + to_string(n)};
+        }
+        return std::nullopt;
+    }
+    if (n < least)
+        return SpecError{"points", -1,
+                         article(spec.kind, spec.closed) + " needs at least " +
+                             countText(least, "point") + ", got " + to_string(n)};
+    if (spec.kind == CurveKind::Polynomial && n > maxPolynomialPoints)
+        return SpecError{"points", -1,
+                         "a single interpolating polynomial is limited to " +
+                             countText(maxPolynomialPoints, "point") + " (degree " +
+                             to_string(maxPolynomialPoints - 1) + "), got " + to_string(n) +
+                             "; use a function spline for more"};
+    return std::nullopt;
+}
+
+std::optional<SpecError> checkPoint(const CurveSpec& spec, int i)
+{
+    const Vec3& p = spec.points[static_cast<std::size_t>(i)];
+    if (!isFinite(p))
+        return pointError(i, nonFiniteMessage(p));
+    if (spec.dimension == 2 && p.z() != 0.0)
+        return pointError(i, "z must be 0 in a 2-D curve, got " + formatNumber(p.z()));
+    return std::nullopt;
+}
+
+// The chord from point i to its successor (wrapping when closed).
+std::optional<SpecError> checkChord(const CurveSpec& spec, int i)
+{
+    const int n = static_cast<int>(spec.points.size());
+    const int j = i + 1 < n ? i + 1 : 0;
+    if (j == 0 && !spec.closed)
+        return std::nullopt;
+    const Vec3& a = spec.points[static_cast<std::size_t>(i)];
+    const Vec3& b = spec.points[static_cast<std::size_t>(j)];
+    if (isGraphKind(spec.kind)) {
+        if (j != 0 && !(b.x() > a.x()))
+            return pointError(j, "x must increase (x[" + to_string(i) + "] = " + formatNumber(a.x()) +
+                                     ", x[" + to_string(j) + "] = " + formatNumber(b.x()) + ")");
+        return std::nullopt;
+    }
+    if (!usesParameterization(spec.kind) || spec.parameterization == Parameterization::Uniform)
+        return std::nullopt;
+    if (knotInterval(a, b, spec.parameterization) > 0.0)
+        return std::nullopt;
+    const std::string param(parameterizationName(spec.parameterization));
+    if (j == 0)
+        return pointError(i, "the last point coincides with the first (points[0]); a closed curve "
+                             "joins them itself, so remove the duplicate or use uniform knots");
+    return pointError(j, pointField(i) + " and " + pointField(j) + " coincide: a " + param +
+                             " parameterization needs a non-zero distance between neighbours "
+                             "(move one, or use uniform knots)");
+}
+
+std::optional<SpecError> checkEnd(const EndCondition& end, CurveKind kind, int dimension,
+                                  const char* field)
+{
+    if (end.type != EndCondition::Type::Clamped)
+        return std::nullopt;
+    if (kind == CurveKind::Function) {
+        if (!std::isfinite(end.slope))
+            return SpecError{std::string(field) + ".slope", -1,
+                             "the slope dy/dx is not a finite number (" + formatNumber(end.slope) + ")"};
+        return std::nullopt;
+    }
+    if (!isFinite(end.derivative))
+        return SpecError{std::string(field) + ".slope", -1, nonFiniteMessage(end.derivative)};
+    if (dimension == 2 && end.derivative.z() != 0.0)
+        return SpecError{std::string(field) + ".slope", -1, "z must be 0 in a 2-D curve"};
+    return std::nullopt;
+}
+
+std::optional<SpecError> checkTangents(const CurveSpec& spec)
+{
+    const std::size_t n = spec.points.size();
+    if (spec.tangents.size() != n)
+        return SpecError{"tangents", -1,
+                         "a Hermite spline needs one tangent per point (" + countText(int(n), "point") +
+                             "), got " + to_string(spec.tangents.size())};
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3& m = spec.tangents[i];
+        const std::string field = "tangents[" + to_string(i) + "]";
+        if (!isFinite(m))
+            return SpecError{field, int(i), nonFiniteMessage(m)};
+        if (spec.dimension == 2 && m.z() != 0.0)
+            return SpecError{field, int(i), "z must be 0 in a 2-D curve, got " + formatNumber(m.z())};
+    }
+    return std::nullopt;
+}
+
+std::optional<SpecError> checkShape(const CurveSpec& spec)
+{
+    if (spec.dimension != 2 && spec.dimension != 3)
+        return SpecError{"dimension", -1, "must be 2 or 3, got " + to_string(spec.dimension)};
+    if (isGraphKind(spec.kind) && spec.closed)
+        return SpecError{"closed", -1, std::string("a ") + std::string(kindTitle(spec.kind)) +
+                                           " is a graph y(x) and cannot be closed"};
+    if (isGraphKind(spec.kind) && spec.dimension != 2)
+        return SpecError{"dimension", -1, std::string("a ") + std::string(kindTitle(spec.kind)) +
+                                              " is a graph y(x) in the plane and cannot be 3-D"};
+    if (spec.kind == CurveKind::Cardinal && !(spec.tension >= -1.0 && spec.tension <= 1.0))
+        return SpecError{"tension", -1, "must be between -1 and 1, got " + formatNumber(spec.tension)};
+    return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<SpecError> validatePoints(const CurveSpec& spec, int first, int last)
+{
+    const int n = static_cast<int>(spec.points.size());
+    if (n == 0 || last < first)
+        return std::nullopt;
+    auto wrap = [&](int i) { return ((i % n) + n) % n; };
+    const int span = std::min(last - first + 1, n);
+    for (int k = 0; k < span; ++k)
+        if (auto e = checkPoint(spec, wrap(first + k)))
+            return e;
+    if (spec.kind == CurveKind::Hermite && spec.tangents.size() == spec.points.size())
+        for (int k = 0; k < span; ++k) {
+            const int i = wrap(first + k);
+            const Vec3& m = spec.tangents[static_cast<std::size_t>(i)];
+            if (!isFinite(m) || (spec.dimension == 2 && m.z() != 0.0))
+                return checkTangents(spec);
+        }
+    // the chords into and out of the range: chord i joins point i to point i+1
+    const int lastChord = spec.closed ? std::min(last, first + n - 2) : last;
+    for (int i = first - 1; i <= lastChord; ++i) {
+        if (!spec.closed && (i < 0 || i + 1 >= n))
+            continue;
+        if (auto e = checkChord(spec, wrap(i)))
+            return e;
+    }
+    return std::nullopt;
+}
+
+std::optional<SpecError> validate(const CurveSpec& spec)
+{
+    if (auto e = checkShape(spec))
+        return e;
+    if (auto e = checkPointCount(spec))
+        return e;
+    const int n = static_cast<int>(spec.points.size());
+    for (int i = 0; i < n; ++i)
+        if (auto e = checkPoint(spec, i))
+            return e;
+    for (int i = 0; i < n; ++i)
+        if (auto e = checkChord(spec, i))
+            return e;
+    if (spec.kind == CurveKind::Hermite)
+        if (auto e = checkTangents(spec))
+            return e;
+    if (usesEndConditions(spec.kind) && !spec.closed) {
+        if (auto e = checkEnd(spec.start, spec.kind, spec.dimension, "start"))
+            return e;
+        if (auto e = checkEnd(spec.end, spec.kind, spec.dimension, "end"))
+            return e;
+    }
+    return std::nullopt;
+}
+
+}  // namespace curves::engine
