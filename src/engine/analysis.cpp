@@ -1,5 +1,7 @@
 #include "engine/analysis.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 
 namespace curves::engine {

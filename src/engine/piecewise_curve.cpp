@@ -34,7 +34,10 @@ BuildResult PiecewiseCurve::build(const CurveSpec& spec)
     curve.m_closed = spec.closed;
     curve.m_segmentCount = segmentCountFor(spec);
     switch (spec.kind) {
-    case CurveKind::Polynomial: curve.buildPolynomial(spec); break;
+    case CurveKind::Polynomial:
+        if (auto error = curve.buildPolynomial(spec))
+            return *error;
+        break;
     case CurveKind::Function: curve.m_bezier = functionSplineSegments(spec); break;
     case CurveKind::Natural: curve.m_bezier = naturalSplineSegments(spec); break;
     default:

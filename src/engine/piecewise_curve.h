@@ -2,7 +2,7 @@
 // A solved curve: build once from a validated spec, query many times (const). Every kind is
 // held as cubic Bézier pieces, the one geometry that painting and every exporter draw:
 //  - exact for all kinds but the polynomial above degree 3, which is approximated piecewise
-//    within approximationTolerance() of the curve's size and flagged (isExact() == false);
+//    within approximationTolerance of the curve's size and flagged (isExact() == false);
 //  - point()/derivative() are always exact: the polynomial kind evaluates its barycentric form,
 //    graph kinds give x = x_i + t (x_{i+1} - x_i) exactly (docs/engine.md, "Segments").
 // No value here is ever NaN or infinite: build() refuses a spec whose solution overflows.
@@ -12,6 +12,7 @@
 #include "engine/polynomial.h"
 #include "engine/spec_error.h"
 
+#include <optional>
 #include <span>
 #include <string>
 #include <variant>
@@ -42,8 +43,12 @@ public:
     [[nodiscard]] bool isExact() const noexcept { return m_pieceStart.empty(); }
     // Largest distance of the drawn pieces from the exact curve (0 when exact).
     [[nodiscard]] double approximationError() const noexcept { return m_approximationError; }
-    // The tolerance the polynomial approximation was built to, relative to the points' extent.
+    // The tolerance the polynomial approximation is built to, relative to the curve's extent
+    // (the diagonal of its x range and sampled y range).
     static constexpr double approximationTolerance = 1e-7;
+    // A polynomial whose Lebesgue constant (rounding amplification) exceeds this is refused: its
+    // values would not be meaningful in double precision (about 37 equispaced points).
+    static constexpr double maxPolynomialConditioning = 1e9;
 
     // Exact evaluation at (segment, t), t in [0, 1]; out-of-range arguments are clamped.
     [[nodiscard]] Vec3 point(int segment, double t) const;
@@ -59,7 +64,7 @@ public:
     [[nodiscard]] const std::vector<std::string>& warnings() const noexcept { return m_warnings; }
 
 private:
-    void buildPolynomial(const CurveSpec& spec);
+    [[nodiscard]] std::optional<SpecError> buildPolynomial(const CurveSpec& spec);
     [[nodiscard]] int clampSegment(int segment) const noexcept;
 
     CurveKind m_kind = CurveKind::Natural;

@@ -52,3 +52,20 @@ double BarycentricPolynomial::interpolate(const std::vector<double>& values, dou
 }
 
 }  // namespace curves::engine
+
+namespace curves::engine {
+
+double BarycentricPolynomial::lebesgue(double x) const
+{
+    double absolute = 0.0, signedSum = 0.0;
+    for (std::size_t j = 0; j < m_x.size(); ++j) {
+        const double dx = x - m_x[j];
+        if (dx == 0.0)
+            return 1.0;
+        absolute += std::abs(m_w[j] / dx);
+        signedSum += m_w[j] / dx;
+    }
+    return absolute / std::abs(signedSum);
+}
+
+}  // namespace curves::engine

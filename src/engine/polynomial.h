@@ -18,6 +18,8 @@ public:
     [[nodiscard]] double value(double x) const { return interpolate(m_y, x); }
     [[nodiscard]] double derivative(double x) const { return interpolate(m_dy, x); }
     [[nodiscard]] double secondDerivative(double x) const { return interpolate(m_d2y, x); }
+    // The Lebesgue function sum |l_j(x)|: how much rounding in the values is amplified at x.
+    [[nodiscard]] double lebesgue(double x) const;
 
     friend bool operator==(const BarycentricPolynomial&, const BarycentricPolynomial&) = default;
 

@@ -1,7 +1,7 @@
 // PiecewiseCurve for the polynomial kind: the barycentric polynomial drawn as cubic Hermite
 // pieces built from its exact values and derivatives. Exact up to degree 3 (Hermite
 // interpolation reproduces cubics); above, each segment is halved until every piece is within
-// approximationTolerance x (the points' extent) of the polynomial at 7 interior samples.
+// approximationTolerance x (the curve's extent, sampled) of the polynomial at 7 interior samples.
 
 #include "engine/piecewise_curve.h"
 
@@ -42,7 +42,7 @@ struct Sampler {
 
 }  // namespace
 
-void PiecewiseCurve::buildPolynomial(const CurveSpec& spec)
+std::optional<SpecError> PiecewiseCurve::buildPolynomial(const CurveSpec& spec)
 {
     const std::size_t n = spec.points.size();
     std::vector<double> xs(n), ys(n);
@@ -54,9 +54,26 @@ void PiecewiseCurve::buildPolynomial(const CurveSpec& spec)
     m_polynomial = BarycentricPolynomial(xs, ys);
     const int degree = m_polynomial.degree();
     const bool exact = degree <= 3;
-    const auto [yMin, yMax] = std::minmax_element(ys.begin(), ys.end());
-    const double extent = std::hypot(xs.back() - xs.front(), *yMax - *yMin);
-    const double tolerance = approximationTolerance * extent;
+    // the tolerance is relative to the curve's own extent, which can dwarf the points' (Runge);
+    // the same samples measure how much the polynomial amplifies rounding (Lebesgue function)
+    double yMin = *std::min_element(ys.begin(), ys.end()), yMax = *std::max_element(ys.begin(), ys.end());
+    double conditioning = 1.0;
+    if (!exact)
+        for (std::size_t i = 0; i + 1 < n; ++i)
+            for (int k = 1; k < 16; ++k) {
+                const double x = std::lerp(xs[i], xs[i + 1], k / 16.0);
+                const double y = m_polynomial.value(x);
+                yMin = std::min(yMin, y);
+                yMax = std::max(yMax, y);
+                conditioning = std::max(conditioning, m_polynomial.lebesgue(x));
+            }
+    if (!(conditioning <= maxPolynomialConditioning))
+        return SpecError{"points", -1,
+                         "a single polynomial through these " + std::to_string(n) +
+                             " points cannot be computed reliably: between the points it amplifies rounding errors about 1e" +
+                             formatNumber(std::round(std::log10(conditioning))) +
+                             " times; use fewer points or a function spline"};
+    const double tolerance = approximationTolerance * std::hypot(xs.back() - xs.front(), yMax - yMin);
 
     m_bezier.clear();
     if (!exact)
@@ -92,6 +109,7 @@ void PiecewiseCurve::buildPolynomial(const CurveSpec& spec)
                              "14.2); a function spline follows the points smoothly. Drawn as " +
                              std::to_string(m_bezier.size()) + " cubic pieces within " +
                              formatNumber(m_approximationError) + " of the exact polynomial.");
+    return std::nullopt;
 }
 
 }  // namespace curves::engine

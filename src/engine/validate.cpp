@@ -47,6 +47,13 @@ std::string article(CurveKind kind, bool closed)
     return std::string(closed ? "a closed " : "an open ") + std::string(kindTitle(kind));
 }
 
+// "a function spline", "an interpolating polynomial"
+std::string withArticle(CurveKind kind)
+{
+    const std::string title(kindTitle(kind));
+    return (std::string("aeiou").find(title.front()) != std::string::npos ? "an " : "a ") + title;
+}
+
 std::optional<SpecError> checkPointCount(const CurveSpec& spec)
 {
     const int n = static_cast<int>(spec.points.size());
@@ -153,11 +160,9 @@ std::optional<SpecError> checkShape(const CurveSpec& spec)
     if (spec.dimension != 2 && spec.dimension != 3)
         return SpecError{"dimension", -1, "must be 2 or 3, got " + to_string(spec.dimension)};
     if (isGraphKind(spec.kind) && spec.closed)
-        return SpecError{"closed", -1, std::string("a ") + std::string(kindTitle(spec.kind)) +
-                                           " is a graph y(x) and cannot be closed"};
+        return SpecError{"closed", -1, withArticle(spec.kind) + " is a graph y(x) and cannot be closed"};
     if (isGraphKind(spec.kind) && spec.dimension != 2)
-        return SpecError{"dimension", -1, std::string("a ") + std::string(kindTitle(spec.kind)) +
-                                              " is a graph y(x) in the plane and cannot be 3-D"};
+        return SpecError{"dimension", -1, withArticle(spec.kind) + " is a graph y(x) in the plane and cannot be 3-D"};
     if (spec.kind == CurveKind::Cardinal && !(spec.tension >= -1.0 && spec.tension <= 1.0))
         return SpecError{"tension", -1, "must be between -1 and 1, got " + formatNumber(spec.tension)};
     return std::nullopt;

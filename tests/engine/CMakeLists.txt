@@ -1,5 +1,12 @@
 foreach(test
         tst_engine_is_qt_free
-        tst_chapter_examples)
+        tst_chapter_examples
+        tst_kind_properties
+        tst_validation
+        tst_tridiagonal
+        tst_bspline
+        tst_analysis
+        tst_local_rebuild
+        tst_polynomial)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::engine)
 endforeach()

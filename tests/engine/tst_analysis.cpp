@@ -1,0 +1,183 @@
+// Geometry queries against closed forms and brute force:
+//  - arc length of straight segments, of a parabola (sqrt(5)/2 + asinh(2)/4) and of a closed spline
+//    through 720 points on a circle (2 pi r), to 1e-9 relative or the spline's own error;
+//  - curvature of a circle-approximating spline (1/r) and its sign; a cusp gives 0, not NaN;
+//  - bounding boxes contain dense samples and touch them on every side (1e-9);
+//  - the nearest point is no farther than any of 2000 samples per segment;
+//  - a flattened polyline stays within its tolerance of the curve;
+//  - splitting and sub-segments reproduce the original curve (1e-14).
+
+#include "engine/analysis.h"
+#include "support/engine_support.h"
+
+#include <cmath>
+#include <numbers>
+
+using namespace curves::engine;
+using curves::test::buildOrFail;
+using curves::test::near;
+
+namespace {
+
+CurveSpec circle(int n, double r)
+{
+    CurveSpec spec;
+    spec.kind = CurveKind::Natural;
+    spec.closed = true;
+    for (int i = 0; i < n; ++i) {
+        const double a = 2 * std::numbers::pi * i / n;
+        spec.points.push_back(Vec3(r * std::cos(a), r * std::sin(a), 0));
+    }
+    return spec;
+}
+
+double distanceToPolyline(const Vec3& p, const std::vector<Vec3>& line)
+{
+    double best = 1e300;
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+        const Vec3 d = line[i + 1] - line[i];
+        const double s = d.squaredNorm() > 0 ? std::clamp((p - line[i]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+        best = std::min(best, (p - (line[i] + s * d)).norm());
+    }
+    return best;
+}
+
+}  // namespace
+
+class Analysis final : public QObject {
+    Q_OBJECT
+private slots:
+    void arcLengthOfStraightSegmentsIsTheirLength()
+    {
+        CurveSpec spec;
+        spec.kind = CurveKind::CatmullRom;
+        spec.points = {Vec3(0, 0, 0), Vec3(3, 4, 0), Vec3(6, 8, 0), Vec3(9, 12, 0)};
+        const PiecewiseCurve curve = buildOrFail(spec);
+        QVERIFY(std::abs(arcLength(curve) - 15.0) <= 1e-9 * 15);
+        QVERIFY(std::abs(arcLength(curve, 1) - 5.0) <= 1e-9 * 5);
+    }
+
+    void arcLengthOfAParabolaMatchesItsClosedForm()
+    {
+        CurveSpec spec;  // (t, t²) as a cubic Bézier
+        spec.kind = CurveKind::Bezier;
+        spec.points = {Vec3(0, 0, 0), Vec3(1.0 / 3, 0, 0), Vec3(2.0 / 3, 1.0 / 3, 0), Vec3(1, 1, 0)};
+        const PiecewiseCurve curve = buildOrFail(spec);
+        const double exact = std::sqrt(5.0) / 2 + std::asinh(2.0) / 4;
+        QVERIFY2(std::abs(arcLength(curve) - exact) <= 1e-12 * exact, qPrintable(QString::number(arcLength(curve) - exact)));
+    }
+
+    void arcLengthOfACircleSplineApproachesTwoPiR()
+    {
+        const PiecewiseCurve curve = buildOrFail(circle(720, 50.0));
+        const double exact = 2 * std::numbers::pi * 50.0;
+        QVERIFY2(std::abs(arcLength(curve) - exact) <= 1e-9 * exact, qPrintable(QString::number(arcLength(curve) - exact)));
+    }
+
+    void curvatureOfACircleIsOneOverRadiusAndSigned()
+    {
+        const PiecewiseCurve ccw = buildOrFail(circle(360, 20.0));
+        for (int s = 0; s < ccw.segmentCount(); s += 37)
+            QVERIFY(std::abs(curvature(ccw, s, 0.4) - 1.0 / 20) <= 1e-6);
+        CurveSpec reversed = circle(360, 20.0);
+        std::reverse(reversed.points.begin(), reversed.points.end());
+        QVERIFY(curvature(buildOrFail(reversed), 5, 0.5) < 0);
+        CurveSpec helix;  // 3-D: magnitude only
+        helix.kind = CurveKind::Natural;
+        helix.dimension = 3;
+        for (int i = 0; i < 200; ++i) {
+            const double a = i * 0.05;
+            helix.points.push_back(Vec3(3 * std::cos(a), 3 * std::sin(a), 0.4 * a));
+        }
+        const double k = 3.0 / (9.0 + 0.16);  // r / (r² + c²)
+        const double got = curvature(buildOrFail(helix), 100, 0.5);
+        // the spline interpolates the helix, so its curvature is within O(h²) of the helix's
+        QVERIFY2(std::abs(got - k) <= 2e-4 * k, qPrintable(QString("%1 vs %2").arg(got, 0, 'g', 12).arg(k, 0, 'g', 12)));
+    }
+
+    void curvatureAtACuspIsZeroNotNan()
+    {
+        CurveSpec spec;
+        spec.kind = CurveKind::Bezier;
+        spec.points = {Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(2, 0, 0)};
+        const double k = curvature(buildOrFail(spec), 0, 0.0);
+        QCOMPARE(k, 0.0);
+    }
+
+    void boundingBoxIsTight()
+    {
+        std::mt19937_64 rng(31);
+        for (CurveKind kind : allCurveKinds) {
+            const CurveSpec spec = curves::test::randomSpec(rng, kind, false, kind == CurveKind::Polynomial ? 4 : 20, 3);
+            const PiecewiseCurve curve = buildOrFail(spec);
+            const Box box = boundingBox(curve);
+            Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+            for (int s = 0; s < curve.segmentCount(); ++s)
+                for (int k = 0; k <= 4000; ++k) {
+                    const Vec3 p = curve.point(s, k / 4000.0);
+                    QVERIFY(box.contains(p, 1e-9));
+                    lo = lo.cwiseMin(p);
+                    hi = hi.cwiseMax(p);
+                }
+            QVERIFY2(near(lo, box.min, 1e-6) && near(hi, box.max, 1e-6), kindName(kind).data());
+        }
+    }
+
+    void nearestPointBeatsEverySample()
+    {
+        std::mt19937_64 rng(32);
+        std::uniform_real_distribution<double> u(-20, 60);
+        for (CurveKind kind : {CurveKind::Natural, CurveKind::Bezier, CurveKind::CatmullRom, CurveKind::Polynomial}) {
+            const CurveSpec spec = curves::test::randomSpec(rng, kind, false, kind == CurveKind::Polynomial ? 6 : 16, 2);
+            const PiecewiseCurve curve = buildOrFail(spec);
+            for (int q = 0; q < 20; ++q) {
+                const Vec3 query(u(rng), u(rng), 0);
+                const auto found = nearestPoint(curve, query);
+                QVERIFY(found);
+                QVERIFY(near(found->point, curve.point(found->segment, found->t), 1e-12));
+                QVERIFY(std::abs(found->distance - (found->point - query).norm()) <= 1e-12);
+                double brute = 1e300;
+                for (int s = 0; s < curve.segmentCount(); ++s)
+                    for (int k = 0; k <= 2000; ++k)
+                        brute = std::min(brute, (curve.point(s, k / 2000.0) - query).norm());
+                QVERIFY2(found->distance <= brute + 1e-9, qPrintable(QString("%1 > %2").arg(found->distance).arg(brute)));
+            }
+        }
+        QVERIFY(!nearestPoint(PiecewiseCurve(), Vec3::Zero()));
+    }
+
+    void flattenedPolylineStaysWithinTolerance()
+    {
+        std::mt19937_64 rng(33);
+        const CurveSpec spec = curves::test::randomSpec(rng, CurveKind::Natural, true, 12, 2);
+        const PiecewiseCurve curve = buildOrFail(spec);
+        for (double tol : {1.0, 0.1, 0.001}) {
+            const std::vector<Vec3> line = flatten(curve, tol);
+            QVERIFY(line.size() >= std::size_t(curve.segmentCount() + 1));
+            QCOMPARE(line.front(), curve.bezier().front().p0);
+            QCOMPARE(line.back(), curve.bezier().back().p3);
+            for (int s = 0; s < curve.segmentCount(); ++s)
+                for (double t = 0; t <= 1.0; t += 0.05)
+                    QVERIFY(distanceToPolyline(curve.point(s, t), line) <= tol * 1.000001);
+        }
+        QVERIFY(flatten(buildOrFail(spec), 0.1).size() < flatten(buildOrFail(spec), 0.001).size());
+    }
+
+    void splittingReproducesTheCurve()
+    {
+        const CubicBezier z{Vec3(0, 0, 0), Vec3(1, 3, 1), Vec3(4, -1, 2), Vec3(5, 2, 0)};
+        const auto [left, right] = z.split(0.3);
+        QCOMPARE(left.p3, right.p0);
+        for (double s : {0.0, 0.25, 0.5, 1.0}) {
+            QVERIFY(near(left.point(s), z.point(0.3 * s), 1e-14 * 10));
+            QVERIFY(near(right.point(s), z.point(0.3 + 0.7 * s), 1e-14 * 10));
+        }
+        const CubicBezier mid = z.subsegment(0.2, 0.6);
+        QVERIFY(near(mid.point(0.5), z.point(0.4), 1e-14 * 10));
+        QCOMPARE(mid.p0, z.point(0.2));
+        QCOMPARE(mid.p3, z.point(0.6));
+    }
+};
+
+QTEST_APPLESS_MAIN(Analysis)
+#include "tst_analysis.moc"
