@@ -3,6 +3,7 @@ foreach(test
         tst_chapter_examples
         tst_kind_properties
         tst_validation
+        tst_golden
         tst_tridiagonal
         tst_bspline
         tst_analysis
