@@ -1,0 +1,29 @@
+# curvedesigner_bench: Google Benchmark figures for the engine, side by side with GSL's cubic
+# splines (a benchmark-only dependency, skipped with a message if absent) and the chapter's
+# dense solve. Names are <case>/<impl>/<N>; see docs/performance.md.
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+    message(STATUS "Google Benchmark not found (Debian: libbenchmark-dev): curvedesigner_bench is not built")
+    return()
+endif()
+find_package(GSL QUIET)
+
+add_executable(curvedesigner_bench
+    bench_data.cpp
+    bench_engine.cpp
+    bench_dense.cpp
+    bench_gsl.cpp)
+target_link_libraries(curvedesigner_bench PRIVATE curves::engine benchmark::benchmark curves_warnings)
+if(GSL_FOUND)
+    target_link_libraries(curvedesigner_bench PRIVATE GSL::gsl)
+    target_compile_definitions(curvedesigner_bench PRIVATE CURVES_HAVE_GSL=1)
+else()
+    message(STATUS "GSL not found (Debian: libgsl-dev): the benchmark runs without the gsl comparison")
+endif()
+set_target_properties(curvedesigner_bench PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+
+if(BUILD_TESTING)
+    # a smoke run, so the benchmark cannot rot: every case at its smallest size, briefly
+    add_test(NAME curvedesigner_bench_smoke
+             COMMAND curvedesigner_bench --benchmark_filter=/100$ --benchmark_min_time=0.001)
+endif()

@@ -18,7 +18,6 @@ add_library(curves_engine STATIC
     polynomial.cpp
     polynomial_pieces.cpp
     spec_error.cpp
-    tridiagonal.cpp
     validate.cpp
 )
 add_library(curves::engine ALIAS curves_engine)

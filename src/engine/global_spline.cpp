@@ -3,120 +3,150 @@
 #include "engine/knots.h"
 #include "engine/tridiagonal.h"
 
+#include <optional>
+
 namespace curves::engine {
 
 namespace {
 
-std::vector<Vec3> openTangents(const std::vector<Vec3>& p, const std::vector<double>& h,
-                               const EndDerivatives& ends)
-{
-    const std::size_t n = p.size();
-    Tridiagonal a{std::vector<double>(n, 0.0), std::vector<double>(n), std::vector<double>(n, 0.0)};
-    std::vector<Vec3> rhs(n);
-    Vec3 previousSlope = (p[1] - p[0]) / h[0];  // Δ_{i-1} / h_{i-1}
-    if (ends.start) {
-        a.diag[0] = 1.0;
-        rhs[0] = *ends.start;
-    } else {
-        a.diag[0] = 2.0;
-        a.sup[0] = 1.0;
-        rhs[0] = 3.0 * previousSlope;
-    }
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-        const Vec3 slope = (p[i + 1] - p[i]) / h[i];
-        a.sub[i] = h[i];
-        a.diag[i] = 2.0 * (h[i - 1] + h[i]);
-        a.sup[i] = h[i - 1];
-        rhs[i] = 3.0 * (h[i] * previousSlope + h[i - 1] * slope);
-        previousSlope = slope;
-    }
-    if (ends.end) {
-        a.diag[n - 1] = 1.0;
-        rhs[n - 1] = *ends.end;
-    } else {
-        a.sub[n - 1] = 1.0;
-        a.diag[n - 1] = 2.0;
-        rhs[n - 1] = 3.0 * previousSlope;
-    }
-    return solveTridiagonal(a, std::move(rhs));
-}
+// The solver's workspace inside the output: while solving, segment slot i keeps x_i in p0, the
+// eliminated super-diagonal in c2.x, the cyclic z_i in c2.y and the knot interval h_i in c2.z.
+// An open curve has one row more than segments; that row lives here.
+class SegmentWorkspace {
+public:
+    explicit SegmentWorkspace(std::vector<CubicBezier>& segments) : m_s(segments) {}
+    Vec3& x(std::size_t i) { return i < m_s.size() ? m_s[i].p0 : m_lastX; }
+    double& upper(std::size_t i) { return i < m_s.size() ? m_s[i].c2.x() : m_lastUpper; }
+    double& z(std::size_t i) { return i < m_s.size() ? m_s[i].c2.y() : m_lastZ; }
+    double& h(std::size_t i) { return m_s[i].c2.z(); }
 
-std::vector<Vec3> closedTangents(const std::vector<Vec3>& p, const std::vector<double>& h)
+private:
+    std::vector<CubicBezier>& m_s;
+    Vec3 m_lastX = Vec3::Zero();
+    double m_lastUpper = 0.0, m_lastZ = 0.0;
+};
+
+struct Ends {
+    std::optional<Vec3> start, end;  // clamped derivatives; empty: natural (P'' = 0)
+};
+
+// Rows of the tangent system in order; each knot interval and slope Δ_i / h_i is computed once.
+template <typename Knot>
+class TangentRows {
+public:
+    TangentRows(const CurveSpec& spec, const Ends& ends, SegmentWorkspace& work, Knot knot)
+        : m_p(spec.points), m_n(spec.points.size()), m_closed(spec.closed), m_ends(ends), m_work(work), m_knot(knot)
+    {
+        if (m_closed) {
+            m_work.h(m_n - 1) = m_knot(m_p[m_n - 1], m_p[0]);
+            m_previousSlope = (m_p[0] - m_p[m_n - 1]) * (1.0 / m_work.h(m_n - 1));
+        }
+    }
+
+    TridiagonalRow operator()(std::size_t i)
+    {
+        if (!m_closed && i + 1 == m_n) {
+            if (m_ends.end)
+                return {0.0, 1.0, 0.0, *m_ends.end};
+            return {1.0, 2.0, 0.0, 3.0 * m_previousSlope};
+        }
+        const std::size_t next = i + 1 < m_n ? i + 1 : 0;
+        const double h = m_work.h(i) = i + 1 < m_n ? m_knot(m_p[i], m_p[next]) : m_work.h(i);
+        const Vec3 slope = (m_p[next] - m_p[i]) * (1.0 / h);
+        if (!m_closed && i == 0) {
+            m_previousSlope = slope;
+            if (m_ends.start)
+                return {0.0, 1.0, 0.0, *m_ends.start};
+            return {0.0, 2.0, 1.0, 3.0 * slope};
+        }
+        const double hPrev = m_work.h(i > 0 ? i - 1 : m_n - 1);
+        const TridiagonalRow row{h, 2.0 * (hPrev + h), hPrev, 3.0 * (h * m_previousSlope + hPrev * slope)};
+        m_previousSlope = slope;
+        return row;
+    }
+
+private:
+    const std::vector<Vec3>& m_p;
+    std::size_t m_n;
+    bool m_closed;
+    const Ends& m_ends;
+    SegmentWorkspace& m_work;
+    Knot m_knot;
+    Vec3 m_previousSlope = Vec3::Zero();
+};
+
+// Solves for the tangents inside `segments` and turns each slot into its Hermite piece; false if
+// the solution overflowed (0 * x is 0 for every finite x, NaN otherwise: one probe, no branches).
+template <typename Knot>
+bool solveInto(const CurveSpec& spec, const Ends& ends, std::vector<CubicBezier>& segments, Knot knot)
 {
+    const std::vector<Vec3>& p = spec.points;
     const std::size_t n = p.size();
-    Tridiagonal a{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n)};
-    std::vector<Vec3> rhs(n);
-    Vec3 previousSlope = (p[0] - p[n - 1]) / h[n - 1];
-    for (std::size_t i = 0; i < n; ++i) {
+    segments.resize(spec.closed ? n : n - 1);
+    SegmentWorkspace work(segments);
+    TangentRows<Knot> rows(spec, ends, work, knot);
+    Vec3 f = Vec3::Zero();
+    if (spec.closed)
+        f = solveCyclicTridiagonalIn(n, rows, work);
+    else
+        solveTridiagonalIn(n, rows, work);
+    auto tangent = [&](std::size_t i) { return spec.closed ? Vec3(work.x(i) - work.z(i) * f) : work.x(i); };
+    const Vec3 firstTangent = tangent(0);  // slot 0 is overwritten before a closed curve's last segment
+    Vec3 d = firstTangent;
+    double probe = 0.0;
+    for (std::size_t i = 0; i < segments.size(); ++i) {
         const std::size_t next = i + 1 < n ? i + 1 : 0;
-        const double hPrev = i > 0 ? h[i - 1] : h[n - 1];
-        const Vec3 slope = (p[next] - p[i]) / h[i];
-        a.sub[i] = h[i];  // row 0: the corner A(0, n-1)
-        a.diag[i] = 2.0 * (hPrev + h[i]);
-        a.sup[i] = hPrev;  // row n-1: the corner A(n-1, 0)
-        rhs[i] = 3.0 * (h[i] * previousSlope + hPrev * slope);
-        previousSlope = slope;
+        const Vec3 dNext = next == 0 ? firstTangent : tangent(next);
+        const double third = work.h(i) * (1.0 / 3.0);
+        segments[i] = {p[i], p[i] + third * d, p[next] - third * dNext, p[next]};
+        probe += 0.0 * (segments[i].c1.sum() + segments[i].c2.sum());
+        d = dNext;
     }
-    return solveCyclicTridiagonal(a, std::move(rhs));
+    return probe == 0.0;
 }
 
-std::vector<CubicBezier> hermiteSegments(const std::vector<Vec3>& p, const std::vector<double>& h,
-                                         const std::vector<Vec3>& d)
+Ends clampedDerivatives(const CurveSpec& spec)
 {
-    const std::size_t n = p.size();
-    std::vector<CubicBezier> segments(h.size());
-    for (std::size_t i = 0; i < h.size(); ++i) {
-        const std::size_t next = i + 1 < n ? i + 1 : 0;
-        const double third = h[i] / 3.0;
-        segments[i] = {p[i], p[i] + third * d[i], p[next] - third * d[next], p[next]};
-    }
-    return segments;
+    Ends ends;
+    if (spec.start.type == EndCondition::Type::Clamped)
+        ends.start = spec.start.derivative;
+    if (spec.end.type == EndCondition::Type::Clamped)
+        ends.end = spec.end.derivative;
+    return ends;
 }
 
-std::optional<Vec3> clampedDerivative(const EndCondition& end)
+Ends clampedSlopes(const CurveSpec& spec)
 {
-    if (end.type == EndCondition::Type::Clamped)
-        return end.derivative;
-    return std::nullopt;
-}
-
-std::optional<Vec3> clampedSlope(const EndCondition& end)
-{
-    if (end.type == EndCondition::Type::Clamped)
-        return Vec3(1.0, end.slope, 0.0);  // d(x, y)/dx
-    return std::nullopt;
+    Ends ends;  // d(x, y)/dx
+    if (spec.start.type == EndCondition::Type::Clamped)
+        ends.start = Vec3(1.0, spec.start.slope, 0.0);
+    if (spec.end.type == EndCondition::Type::Clamped)
+        ends.end = Vec3(1.0, spec.end.slope, 0.0);
+    return ends;
 }
 
 }  // namespace
 
-std::vector<Vec3> splineTangents(const std::vector<Vec3>& points, const std::vector<double>& h,
-                                 bool closed, const EndDerivatives& ends)
+std::vector<CubicBezier> naturalSplineSegments(const CurveSpec& spec, std::vector<CubicBezier> storage)
 {
-    return closed ? closedTangents(points, h) : openTangents(points, h, ends);
+    const Parameterization param = spec.parameterization;
+    if (!solveInto(spec, clampedDerivatives(spec), storage,
+                   [param](const Vec3& a, const Vec3& b) { return knotInterval(a, b, param); }))
+        storage.clear();
+    return storage;
 }
 
-std::vector<CubicBezier> naturalSplineSegments(const CurveSpec& spec)
+std::vector<CubicBezier> functionSplineSegments(const CurveSpec& spec, std::vector<CubicBezier> storage)
 {
-    const std::vector<double> h = knotIntervals(spec.points, spec.closed, spec.parameterization);
-    const EndDerivatives ends{clampedDerivative(spec.start), clampedDerivative(spec.end)};
-    const std::vector<Vec3> d = splineTangents(spec.points, h, spec.closed, ends);
-    return hermiteSegments(spec.points, h, d);
-}
-
-std::vector<CubicBezier> functionSplineSegments(const CurveSpec& spec)
-{
+    if (!solveInto(spec, clampedSlopes(spec), storage, [](const Vec3& a, const Vec3& b) { return b.x() - a.x(); }))
+        storage.clear();
     const std::vector<Vec3>& p = spec.points;
-    std::vector<double> h(p.size() - 1);
-    for (std::size_t i = 0; i + 1 < p.size(); ++i)
-        h[i] = p[i + 1].x() - p[i].x();
-    const EndDerivatives ends{clampedSlope(spec.start), clampedSlope(spec.end)};
-    const std::vector<Vec3> d = splineTangents(p, h, false, ends);
-    std::vector<CubicBezier> segments = hermiteSegments(p, h, d);
-    for (std::size_t i = 0; i < segments.size(); ++i) {
-        segments[i].c1.x() = p[i].x() + h[i] / 3.0;
-        segments[i].c2.x() = p[i + 1].x() - h[i] / 3.0;
+    for (std::size_t i = 0; i < storage.size(); ++i) {  // x is linear in t: controls at the thirds
+        const double h = p[i + 1].x() - p[i].x();
+        storage[i].c1.x() = p[i].x() + h / 3.0;
+        storage[i].c2.x() = p[i + 1].x() - h / 3.0;
     }
-    return segments;
+    return storage;
 }
 
 }  // namespace curves::engine

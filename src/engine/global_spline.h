@@ -7,29 +7,23 @@
 // natural end 2 D_0 + D_1 = 3 Δ_0/h_0 (P'' = 0); clamped end D_0 = the given derivative;
 // closed curves wrap every index (periodic C2, cyclic solve). Segment i is
 //   {p_i, p_i + h_i D_i / 3, p_{i+1} - h_i D_{i+1} / 3, p_{i+1}}.
-// Requires a spec that passed validate(). Cost O(n) time and memory.
+// The solve runs inside the output buffer (no other memory), which a caller may pass in to be
+// reused. Requires a spec that passed validate(). Cost O(n) time, 96 bytes a segment. If the
+// solution overflows (points ~1e300 apart), no segments are returned.
 
 #include "engine/bezier.h"
 
-#include <optional>
 #include <vector>
 
 namespace curves::engine {
 
-// Clamped ends carry a derivative; an empty optional means a natural end (P'' = 0).
-struct EndDerivatives {
-    std::optional<Vec3> start, end;
-};
-
-[[nodiscard]] std::vector<Vec3> splineTangents(const std::vector<Vec3>& points,
-                                               const std::vector<double>& h, bool closed,
-                                               const EndDerivatives& ends);
-
 // The Bézier segments of a `natural` spec (knots from its parameterization).
-[[nodiscard]] std::vector<CubicBezier> naturalSplineSegments(const CurveSpec& spec);
+[[nodiscard]] std::vector<CubicBezier> naturalSplineSegments(const CurveSpec& spec,
+                                                             std::vector<CubicBezier> storage = {});
 
 // The Bézier segments of a `function` spec: y(x) with knots h_i = x_{i+1} - x_i; the x controls
 // sit exactly at the thirds of each interval, so x is linear in t.
-[[nodiscard]] std::vector<CubicBezier> functionSplineSegments(const CurveSpec& spec);
+[[nodiscard]] std::vector<CubicBezier> functionSplineSegments(const CurveSpec& spec,
+                                                              std::vector<CubicBezier> storage = {});
 
 }  // namespace curves::engine

@@ -26,6 +26,11 @@ SpecError overflowError()
 
 BuildResult PiecewiseCurve::build(const CurveSpec& spec)
 {
+    return assemble(spec, {});
+}
+
+BuildResult PiecewiseCurve::assemble(const CurveSpec& spec, std::vector<CubicBezier> storage)
+{
     if (auto error = validate(spec))
         return *error;
     PiecewiseCurve curve;
@@ -38,9 +43,15 @@ BuildResult PiecewiseCurve::build(const CurveSpec& spec)
         if (auto error = curve.buildPolynomial(spec))
             return *error;
         break;
-    case CurveKind::Function: curve.m_bezier = functionSplineSegments(spec); break;
-    case CurveKind::Natural: curve.m_bezier = naturalSplineSegments(spec); break;
+    case CurveKind::Function:
+    case CurveKind::Natural:  // the solver checks its own output for overflow
+        curve.m_bezier = spec.kind == CurveKind::Natural ? naturalSplineSegments(spec, std::move(storage))
+                                                         : functionSplineSegments(spec, std::move(storage));
+        if (curve.m_bezier.empty())
+            return overflowError();
+        return curve;
     default:
+        curve.m_bezier = std::move(storage);
         curve.m_bezier.resize(static_cast<std::size_t>(curve.m_segmentCount));
         for (int s = 0; s < curve.m_segmentCount; ++s)
             curve.m_bezier[static_cast<std::size_t>(s)] = localSegment(spec, s);
@@ -60,7 +71,7 @@ BuildResult PiecewiseCurve::rebuild(PiecewiseCurve previous, const CurveSpec& sp
                          previous.m_segmentCount > 0 && previous.m_segmentCount == segmentCountFor(spec) &&
                          (spec.kind != CurveKind::Hermite || spec.tangents.size() == spec.points.size());
     if (!matches)
-        return build(spec);
+        return assemble(spec, std::move(previous.m_bezier));
     firstPoint = std::clamp(firstPoint, 0, n - 1);
     lastPoint = std::clamp(lastPoint, firstPoint, n - 1);
     if (auto error = validatePoints(spec, firstPoint, lastPoint))

@@ -32,7 +32,8 @@ public:
 
     // After points (or tangents) [firstPoint, lastPoint] of a local-kind spec changed, and
     // nothing else: recomputes only segmentsShapedBy() those points, reusing `previous`.
-    // Falls back to build() for global kinds or when the previous curve does not match.
+    // Global kinds re-solve the whole curve in the previous curve's storage; a previous curve
+    // that does not match the spec is rebuilt from scratch.
     [[nodiscard]] static BuildResult rebuild(PiecewiseCurve previous, const CurveSpec& spec,
                                              int firstPoint, int lastPoint);
 
@@ -64,6 +65,8 @@ public:
     [[nodiscard]] const std::vector<std::string>& warnings() const noexcept { return m_warnings; }
 
 private:
+    // build() into `storage`, reusing its capacity (a drag re-solves without allocating).
+    [[nodiscard]] static BuildResult assemble(const CurveSpec& spec, std::vector<CubicBezier> storage);
     [[nodiscard]] std::optional<SpecError> buildPolynomial(const CurveSpec& spec);
     [[nodiscard]] int clampSegment(int segment) const noexcept;
 

@@ -1,7 +1,5 @@
 #include "engine/validate.h"
 
-#include "engine/knots.h"
-
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -81,12 +79,40 @@ std::optional<SpecError> checkPointCount(const CurveSpec& spec)
     return std::nullopt;
 }
 
+bool pointIsValid(const Vec3& p, int dimension)
+{
+    return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()) && (dimension == 3 || p.z() == 0.0);
+}
+
+// What each chord must satisfy: graphs need increasing x, chordal and centripetal knots a
+// non-zero length; |b - a| > 0 exactly when its square is (knots take the root of the same sum).
+enum class ChordRule { Any, IncreasingX, NonZero };
+
+ChordRule chordRule(const CurveSpec& spec)
+{
+    if (isGraphKind(spec.kind))
+        return ChordRule::IncreasingX;
+    if (usesParameterization(spec.kind) && spec.parameterization != Parameterization::Uniform)
+        return ChordRule::NonZero;
+    return ChordRule::Any;
+}
+
+bool chordIsValid(const Vec3& a, const Vec3& b, ChordRule rule)
+{
+    switch (rule) {
+    case ChordRule::IncreasingX: return b.x() > a.x();
+    case ChordRule::NonZero: return (b - a).squaredNorm() > 0.0;
+    case ChordRule::Any: return true;
+    }
+    return true;
+}
+
 std::optional<SpecError> checkPoint(const CurveSpec& spec, int i)
 {
     const Vec3& p = spec.points[static_cast<std::size_t>(i)];
     if (!isFinite(p))
         return pointError(i, nonFiniteMessage(p));
-    if (spec.dimension == 2 && p.z() != 0.0)
+    if (!pointIsValid(p, spec.dimension))
         return pointError(i, "z must be 0 in a 2-D curve, got " + formatNumber(p.z()));
     return std::nullopt;
 }
@@ -100,16 +126,12 @@ std::optional<SpecError> checkChord(const CurveSpec& spec, int i)
         return std::nullopt;
     const Vec3& a = spec.points[static_cast<std::size_t>(i)];
     const Vec3& b = spec.points[static_cast<std::size_t>(j)];
-    if (isGraphKind(spec.kind)) {
-        if (j != 0 && !(b.x() > a.x()))
-            return pointError(j, "x must increase (x[" + to_string(i) + "] = " + formatNumber(a.x()) +
-                                     ", x[" + to_string(j) + "] = " + formatNumber(b.x()) + ")");
+    const ChordRule rule = chordRule(spec);
+    if (chordIsValid(a, b, rule) || (rule == ChordRule::IncreasingX && j == 0))
         return std::nullopt;
-    }
-    if (!usesParameterization(spec.kind) || spec.parameterization == Parameterization::Uniform)
-        return std::nullopt;
-    if (knotInterval(a, b, spec.parameterization) > 0.0)
-        return std::nullopt;
+    if (rule == ChordRule::IncreasingX)
+        return pointError(j, "x must increase (x[" + to_string(i) + "] = " + formatNumber(a.x()) +
+                                 ", x[" + to_string(j) + "] = " + formatNumber(b.x()) + ")");
     const std::string param(parameterizationName(spec.parameterization));
     if (j == 0)
         return pointError(i, "the last point coincides with the first (points[0]); a closed curve "
@@ -204,13 +226,18 @@ std::optional<SpecError> validate(const CurveSpec& spec)
         return e;
     if (auto e = checkPointCount(spec))
         return e;
-    const int n = static_cast<int>(spec.points.size());
-    for (int i = 0; i < n; ++i)
-        if (auto e = checkPoint(spec, i))
-            return e;
-    for (int i = 0; i < n; ++i)
-        if (auto e = checkChord(spec, i))
-            return e;
+    // one tight pass with plain predicates; a message is only composed for the first failure
+    const std::vector<Vec3>& p = spec.points;
+    const std::size_t n = p.size();
+    const ChordRule rule = chordRule(spec);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!pointIsValid(p[i], spec.dimension))
+            return checkPoint(spec, static_cast<int>(i));
+        if (i > 0 && !chordIsValid(p[i - 1], p[i], rule))
+            return checkChord(spec, static_cast<int>(i - 1));
+    }
+    if (spec.closed && !chordIsValid(p[n - 1], p[0], rule))
+        return checkChord(spec, static_cast<int>(n - 1));
     if (spec.kind == CurveKind::Hermite)
         if (auto e = checkTangents(spec))
             return e;

@@ -12,6 +12,10 @@ using namespace curves::engine;
 
 namespace {
 
+struct Tridiagonal {
+    std::vector<double> sub, diag, sup;
+};
+
 Tridiagonal randomSystem(std::mt19937_64& rng, int n)
 {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -52,7 +56,8 @@ void compare(const Tridiagonal& a, bool cyclic, std::mt19937_64& rng)
         rhs[i] = Vec3(u(rng), u(rng), u(rng));
         r.row(Eigen::Index(i)) = rhs[i].transpose();
     }
-    const std::vector<Vec3> x = cyclic ? solveCyclicTridiagonal(a, rhs) : solveTridiagonal(a, rhs);
+    auto row = [&](std::size_t i) { return TridiagonalRow{a.sub[i], a.diag[i], a.sup[i], rhs[i]}; };
+    const std::vector<Vec3> x = cyclic ? solveCyclicTridiagonal(n, row) : solveTridiagonal(n, row);
     const Eigen::MatrixXd expected = dense(a, cyclic).partialPivLu().solve(r);
     for (std::size_t i = 0; i < n; ++i)
         QVERIFY2((x[i] - expected.row(Eigen::Index(i)).transpose()).norm() <= 1e-12 * (1 + expected.norm()),

@@ -1,0 +1,110 @@
+// The engine's own figures: global solves (build() of a chordal natural spline, validation,
+// knots, the O(n) solve and the Bézier conversion included), evaluation, the Bézier conversion of
+// a local kind (centripetal Catmull-Rom) and flattening.
+
+#include "bench_data.h"
+
+#include "engine/analysis.h"
+#include "engine/piecewise_curve.h"
+
+#include <benchmark/benchmark.h>
+
+namespace curves::bench {
+
+namespace {
+
+using engine::PiecewiseCurve;
+
+PiecewiseCurve built(const engine::CurveSpec& spec)
+{
+    return std::get<PiecewiseCurve>(PiecewiseCurve::build(spec));
+}
+
+// The solve as a drag runs it: re-solving in the previous curve's storage, as GSL's init runs
+// in its preallocated gsl_interp.
+void naturalSolve(benchmark::State& state, bool closed)
+{
+    const engine::CurveSpec spec = naturalSpec(int(state.range(0)), closed);
+    PiecewiseCurve curve = built(spec);
+    const int last = int(spec.points.size()) - 1;
+    for (auto _ : state) {
+        curve = std::get<PiecewiseCurve>(PiecewiseCurve::rebuild(std::move(curve), spec, 0, last));
+        benchmark::DoNotOptimize(curve.bezier().data());
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+// A first build from a spec, allocation included (opening a file).
+void naturalBuild(benchmark::State& state, bool closed)
+{
+    const engine::CurveSpec spec = naturalSpec(int(state.range(0)), closed);
+    for (auto _ : state) {
+        engine::BuildResult r = PiecewiseCurve::build(spec);
+        benchmark::DoNotOptimize(r);
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+void BM_NaturalOpenBuild(benchmark::State& state) { naturalBuild(state, false); }
+void BM_NaturalClosedBuild(benchmark::State& state) { naturalBuild(state, true); }
+void BM_NaturalOpenSolve(benchmark::State& state) { naturalSolve(state, false); }
+void BM_NaturalClosedSolve(benchmark::State& state) { naturalSolve(state, true); }
+
+void BM_Eval(benchmark::State& state)
+{
+    const PiecewiseCurve curve = built(naturalSpec(int(state.range(0)), false));
+    const int segments = curve.segmentCount();
+    for (auto _ : state) {
+        double sums[samplesPerSegment] = {};  // one accumulator per t: no dependency chain between samples
+        for (int s = 0; s < segments; ++s)
+            for (int k = 0; k < samplesPerSegment; ++k) {
+                const engine::Vec3 p = curve.point(s, k * (1.0 / samplesPerSegment));
+                sums[k] += p.x() + p.y();
+            }
+        benchmark::DoNotOptimize(sums);
+    }
+    state.SetItemsProcessed(state.iterations() * segments * samplesPerSegment);
+}
+
+void BM_Bezier(benchmark::State& state)
+{
+    engine::CurveSpec spec = naturalSpec(int(state.range(0)), false);
+    spec.kind = engine::CurveKind::CatmullRom;
+    spec.parameterization = engine::Parameterization::Centripetal;
+    for (auto _ : state) {
+        engine::BuildResult r = PiecewiseCurve::build(spec);
+        benchmark::DoNotOptimize(r);
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+void BM_Flatten(benchmark::State& state)
+{
+    const PiecewiseCurve curve = built(naturalSpec(int(state.range(0)), false));
+    for (auto _ : state) {
+        std::vector<engine::Vec3> line = engine::flatten(curve, 0.01);
+        benchmark::DoNotOptimize(line);
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+void sizes(benchmark::internal::Benchmark* b)
+{
+    for (int n : {100, 1000, 10000, 100000, 1000000})
+        b->Arg(n);
+    b->Unit(benchmark::kMicrosecond);
+}
+
+}  // namespace
+
+BENCHMARK(BM_NaturalOpenSolve)->Name("natural_open_solve/engine")->Apply(sizes);
+BENCHMARK(BM_NaturalClosedSolve)->Name("natural_closed_solve/engine")->Apply(sizes);
+BENCHMARK(BM_NaturalOpenBuild)->Name("natural_open_build/engine")->Apply(sizes);
+BENCHMARK(BM_NaturalClosedBuild)->Name("natural_closed_build/engine")->Apply(sizes);
+BENCHMARK(BM_Eval)->Name("eval/engine")->Apply(sizes);
+BENCHMARK(BM_Bezier)->Name("bezier/engine")->Apply(sizes);
+BENCHMARK(BM_Flatten)->Name("flatten/engine")->Apply(sizes);
+
+}  // namespace curves::bench
+
+BENCHMARK_MAIN();
