@@ -14,14 +14,15 @@ namespace {
 // An open curve has one row more than segments; that row lives here.
 class SegmentWorkspace {
 public:
-    explicit SegmentWorkspace(std::vector<CubicBezier>& segments) : m_s(segments) {}
-    Vec3& x(std::size_t i) { return i < m_s.size() ? m_s[i].p0 : m_lastX; }
-    double& upper(std::size_t i) { return i < m_s.size() ? m_s[i].c2.x() : m_lastUpper; }
-    double& z(std::size_t i) { return i < m_s.size() ? m_s[i].c2.y() : m_lastZ; }
+    explicit SegmentWorkspace(std::vector<CubicBezier>& segments) : m_s(segments.data()), m_size(segments.size()) {}
+    Vec3& x(std::size_t i) { return i < m_size ? m_s[i].p0 : m_lastX; }
+    double& upper(std::size_t i) { return i < m_size ? m_s[i].c2.x() : m_lastUpper; }
+    double& z(std::size_t i) { return i < m_size ? m_s[i].c2.y() : m_lastZ; }
     double& h(std::size_t i) { return m_s[i].c2.z(); }
 
 private:
-    std::vector<CubicBezier>& m_s;
+    CubicBezier* m_s;  // size() of a 96-byte element costs a multiply per call: keep it
+    std::size_t m_size;
     Vec3 m_lastX = Vec3::Zero();
     double m_lastUpper = 0.0, m_lastZ = 0.0;
 };
@@ -35,13 +36,20 @@ template <typename Knot>
 class TangentRows {
 public:
     TangentRows(const CurveSpec& spec, const Ends& ends, SegmentWorkspace& work, Knot knot)
-        : m_p(spec.points), m_n(spec.points.size()), m_closed(spec.closed), m_ends(ends), m_work(work), m_knot(knot)
+        : m_p(spec.points), m_n(spec.points.size()), m_closed(spec.closed), m_dimension(spec.dimension), m_ends(ends),
+          m_work(work), m_knot(knot)
     {
         if (m_closed) {
             m_work.h(m_n - 1) = m_knot(m_p[m_n - 1], m_p[0]);
             m_previousSlope = (m_p[0] - m_p[m_n - 1]) * (1.0 / m_work.h(m_n - 1));
+            m_valid = m_work.h(m_n - 1) > 0.0;
         }
+        m_valid = m_valid && (spec.dimension == 3 || m_p[0].z() == 0.0);
     }
+
+    // Every knot interval was positive and every 2-D point had z = 0 (non-finite values show
+    // up as NaN in the solution instead).
+    [[nodiscard]] bool valid() const noexcept { return m_valid; }
 
     TridiagonalRow operator()(std::size_t i)
     {
@@ -52,6 +60,7 @@ public:
         }
         const std::size_t next = i + 1 < m_n ? i + 1 : 0;
         const double h = m_work.h(i) = i + 1 < m_n ? m_knot(m_p[i], m_p[next]) : m_work.h(i);
+        m_valid = m_valid && h > 0.0 && (m_dimension == 3 || m_p[next].z() == 0.0);
         const Vec3 slope = (m_p[next] - m_p[i]) * (1.0 / h);
         if (!m_closed && i == 0) {
             m_previousSlope = slope;
@@ -69,6 +78,8 @@ private:
     const std::vector<Vec3>& m_p;
     std::size_t m_n;
     bool m_closed;
+    int m_dimension;
+    bool m_valid = true;
     const Ends& m_ends;
     SegmentWorkspace& m_work;
     Knot m_knot;
@@ -76,7 +87,8 @@ private:
 };
 
 // Solves for the tangents inside `segments` and turns each slot into its Hermite piece; false if
-// the solution overflowed (0 * x is 0 for every finite x, NaN otherwise: one probe, no branches).
+// a knot interval was not positive or the solution is not finite (0 * x is 0 for every finite x,
+// NaN otherwise: one probe, no branches), which is how bad points surface here.
 template <typename Knot>
 bool solveInto(const CurveSpec& spec, const Ends& ends, std::vector<CubicBezier>& segments, Knot knot)
 {
@@ -102,7 +114,7 @@ bool solveInto(const CurveSpec& spec, const Ends& ends, std::vector<CubicBezier>
         probe += 0.0 * (segments[i].c1.sum() + segments[i].c2.sum());
         d = dNext;
     }
-    return probe == 0.0;
+    return probe == 0.0 && rows.valid();
 }
 
 Ends clampedDerivatives(const CurveSpec& spec)

@@ -8,8 +8,9 @@
 // closed curves wrap every index (periodic C2, cyclic solve). Segment i is
 //   {p_i, p_i + h_i D_i / 3, p_{i+1} - h_i D_{i+1} / 3, p_{i+1}}.
 // The solve runs inside the output buffer (no other memory), which a caller may pass in to be
-// reused. Requires a spec that passed validate(). Cost O(n) time, 96 bytes a segment. If the
-// solution overflows (points ~1e300 apart), no segments are returned.
+// reused. Requires a spec that passed validateShape(); points are checked on the way (positive
+// knot intervals, z = 0 in 2-D, a finite solution), and if any check fails no segments are
+// returned: validate() then says why. Cost O(n) time, 96 bytes a segment.
 
 #include "engine/bezier.h"
 

@@ -31,7 +31,9 @@ BuildResult PiecewiseCurve::build(const CurveSpec& spec)
 
 BuildResult PiecewiseCurve::assemble(const CurveSpec& spec, std::vector<CubicBezier> storage)
 {
-    if (auto error = validate(spec))
+    // the global solvers check the points as they go; everything else is validated up front
+    const bool checksPoints = spec.kind == CurveKind::Natural || spec.kind == CurveKind::Function;
+    if (auto error = checksPoints ? validateShape(spec) : validate(spec))
         return *error;
     PiecewiseCurve curve;
     curve.m_kind = spec.kind;
@@ -44,11 +46,14 @@ BuildResult PiecewiseCurve::assemble(const CurveSpec& spec, std::vector<CubicBez
             return *error;
         break;
     case CurveKind::Function:
-    case CurveKind::Natural:  // the solver checks its own output for overflow
+    case CurveKind::Natural:
         curve.m_bezier = spec.kind == CurveKind::Natural ? naturalSplineSegments(spec, std::move(storage))
                                                          : functionSplineSegments(spec, std::move(storage));
-        if (curve.m_bezier.empty())
+        if (curve.m_bezier.empty()) {  // a bad point, or an overflow
+            if (auto error = validate(spec))
+                return *error;
             return overflowError();
+        }
         return curve;
     default:
         curve.m_bezier = std::move(storage);

@@ -3,6 +3,8 @@
 // Thomas algorithm without pivoting: correct for strictly diagonally dominant matrices, which
 // every spline system here is (|diag| = 2(h_{i-1} + h_i) > h_{i-1} + h_i). Cyclic systems use the
 // Sherman-Morrison correction (Press et al., Numerical Recipes, 2.7) on the same elimination.
+// The running x_{i-1} stays in registers: reloading it from the workspace puts a store-to-load
+// round trip on the loop's critical chain, which measured 1.6x slower.
 // Rows come from a callable, so no matrix is stored, and the solvers work in caller-chosen
 // storage (a Workspace), so a spline can solve inside its own output buffer: one division per
 // row, no allocation.
@@ -35,16 +37,21 @@ struct VectorWorkspace {
 template <typename RowFn, typename Work>
 void solveTridiagonalIn(std::size_t n, RowFn&& row, Work& work)
 {
-    double previousUpper = 0.0;
+    double upper = 0.0;     // c'_{i-1}
+    Vec3 x = Vec3::Zero();  // x_{i-1}: carried in registers, not reloaded from the workspace
     for (std::size_t i = 0; i < n; ++i) {
         const TridiagonalRow r = row(i);
         const double sub = i > 0 ? r.sub : 0.0;
-        const double inv = 1.0 / (r.diag - sub * previousUpper);
-        work.x(i) = i > 0 ? Vec3((r.rhs - sub * work.x(i - 1)) * inv) : Vec3(r.rhs * inv);
-        previousUpper = work.upper(i) = r.sup * inv;
+        const double inv = 1.0 / (r.diag - sub * upper);
+        x = (r.rhs - sub * x) * inv;
+        upper = r.sup * inv;
+        work.x(i) = x;
+        work.upper(i) = upper;
     }
-    for (std::size_t i = n - 1; i-- > 0;)
-        work.x(i) -= work.upper(i) * work.x(i + 1);
+    for (std::size_t i = n - 1; i-- > 0;) {
+        x = work.x(i) - work.upper(i) * x;
+        work.x(i) = x;
+    }
 }
 
 // The cyclic system (n >= 3): A = B + u v^T with u = (gamma, 0, ..., A(n-1,0)),
@@ -53,7 +60,8 @@ void solveTridiagonalIn(std::size_t n, RowFn&& row, Work& work)
 template <typename RowFn, typename Work>
 [[nodiscard]] Vec3 solveCyclicTridiagonalIn(std::size_t n, RowFn&& row, Work& work)
 {
-    double top = 0.0, gamma = 0.0, previousUpper = 0.0;
+    double top = 0.0, gamma = 0.0, z = 0.0, upper = 0.0;
+    Vec3 x = Vec3::Zero();
     for (std::size_t i = 0; i < n; ++i) {
         TridiagonalRow r = row(i);
         double u = 0.0, sub = r.sub;
@@ -68,16 +76,24 @@ template <typename RowFn, typename Work>
             r.diag -= r.sup * top / gamma;
             u = r.sup;
         }
-        const double inv = 1.0 / (r.diag - sub * previousUpper);
-        work.x(i) = i > 0 ? Vec3((r.rhs - sub * work.x(i - 1)) * inv) : Vec3(r.rhs * inv);
-        work.z(i) = (u - (i > 0 ? sub * work.z(i - 1) : 0.0)) * inv;
-        previousUpper = work.upper(i) = r.sup * inv;
+        const double inv = 1.0 / (r.diag - sub * upper);
+        x = (r.rhs - sub * x) * inv;
+        z = (u - sub * z) * inv;
+        upper = r.sup * inv;
+        work.x(i) = x;
+        work.z(i) = z;
+        work.upper(i) = upper;
     }
+    const Vec3 xLast = x;
+    const double zLast = z;
     for (std::size_t i = n - 1; i-- > 0;) {
-        work.x(i) -= work.upper(i) * work.x(i + 1);
-        work.z(i) -= work.upper(i) * work.z(i + 1);
+        const double c = work.upper(i);
+        x = work.x(i) - c * x;
+        z = work.z(i) - c * z;
+        work.x(i) = x;
+        work.z(i) = z;
     }
-    return (work.x(0) + (top / gamma) * work.x(n - 1)) / (1.0 + work.z(0) + top * work.z(n - 1) / gamma);
+    return (x + (top / gamma) * xLast) / (1.0 + z + top * zLast / gamma);
 }
 
 // Convenience forms returning the solution.

@@ -220,6 +220,23 @@ std::optional<SpecError> validatePoints(const CurveSpec& spec, int first, int la
     return std::nullopt;
 }
 
+std::optional<SpecError> validateShape(const CurveSpec& spec)
+{
+    if (auto e = checkShape(spec))
+        return e;
+    if (auto e = checkPointCount(spec))
+        return e;
+    if (spec.kind == CurveKind::Hermite && spec.tangents.size() != spec.points.size())
+        return checkTangents(spec);
+    if (usesEndConditions(spec.kind) && !spec.closed) {
+        if (auto e = checkEnd(spec.start, spec.kind, spec.dimension, "start"))
+            return e;
+        if (auto e = checkEnd(spec.end, spec.kind, spec.dimension, "end"))
+            return e;
+    }
+    return std::nullopt;
+}
+
 std::optional<SpecError> validate(const CurveSpec& spec)
 {
     if (auto e = checkShape(spec))
@@ -241,13 +258,7 @@ std::optional<SpecError> validate(const CurveSpec& spec)
     if (spec.kind == CurveKind::Hermite)
         if (auto e = checkTangents(spec))
             return e;
-    if (usesEndConditions(spec.kind) && !spec.closed) {
-        if (auto e = checkEnd(spec.start, spec.kind, spec.dimension, "start"))
-            return e;
-        if (auto e = checkEnd(spec.end, spec.kind, spec.dimension, "end"))
-            return e;
-    }
-    return std::nullopt;
+    return validateShape(spec);
 }
 
 }  // namespace curves::engine
