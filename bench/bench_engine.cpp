@@ -50,20 +50,17 @@ void BM_NaturalClosedBuild(benchmark::State& state) { naturalBuild(state, true);
 void BM_NaturalOpenSolve(benchmark::State& state) { naturalSolve(state, false); }
 void BM_NaturalClosedSolve(benchmark::State& state) { naturalSolve(state, true); }
 
+// Sampling along the curve, as painting and --sample do: samplesPerSegment values per segment.
 void BM_Eval(benchmark::State& state)
 {
     const PiecewiseCurve curve = built(naturalSpec(int(state.range(0)), false));
-    const int segments = curve.segmentCount();
     for (auto _ : state) {
-        double sums[samplesPerSegment] = {};  // one accumulator per t: no dependency chain between samples
-        for (int s = 0; s < segments; ++s)
-            for (int k = 0; k < samplesPerSegment; ++k) {
-                const engine::Vec3 p = curve.point(s, k * (1.0 / samplesPerSegment));
-                sums[k] += p.x() + p.y();
-            }
+        double sums[4] = {};  // a few accumulators, so the harness adds no dependency chain
+        unsigned k = 0;
+        curve.forEachSample(samplesPerSegment, [&](int, double, const engine::Vec3& p) { sums[k++ & 3] += p.x() + p.y(); });
         benchmark::DoNotOptimize(sums);
     }
-    state.SetItemsProcessed(state.iterations() * segments * samplesPerSegment);
+    state.SetItemsProcessed(state.iterations() * curve.segmentCount() * samplesPerSegment);
 }
 
 void BM_Bezier(benchmark::State& state)

@@ -63,12 +63,16 @@ void BM_GslEval(benchmark::State& state)
     gsl_interp_init(iy, u.data(), c.y.data(), c.y.size());
     gsl_interp_accel* acc = gsl_interp_accel_alloc();
     const std::size_t segments = u.size() - 1;
+    std::vector<double> ts;  // the parameters forEachSample uses: k / (samplesPerSegment - 1)
+    for (int k = 0; k < samplesPerSegment; ++k)
+        ts.push_back(double(k) / double(samplesPerSegment - 1));
     for (auto _ : state) {
-        double sums[samplesPerSegment] = {};  // as in eval/engine
+        double sums[4] = {};  // as in eval/engine
+        unsigned j = 0;
         for (std::size_t s = 0; s < segments; ++s)
-            for (int k = 0; k < samplesPerSegment; ++k) {
-                const double at = u[s] + (u[s + 1] - u[s]) * (k * (1.0 / samplesPerSegment));
-                sums[k] += gsl_interp_eval(ix, u.data(), c.x.data(), at, acc) + gsl_interp_eval(iy, u.data(), c.y.data(), at, acc);
+            for (double t : ts) {
+                const double at = u[s] + (u[s + 1] - u[s]) * t;
+                sums[j++ & 3] += gsl_interp_eval(ix, u.data(), c.x.data(), at, acc) + gsl_interp_eval(iy, u.data(), c.y.data(), at, acc);
             }
         benchmark::DoNotOptimize(sums);
     }

@@ -38,10 +38,4 @@ CubicBezier CubicBezier::subsegment(double t0, double t1) const
     return piece;
 }
 
-CubicCoefficients powerBasis(const CubicBezier& z)
-{
-    return {z.p0, 3.0 * (z.c1 - z.p0), 3.0 * (z.p0 - 2.0 * z.c1 + z.c2),
-            z.p3 - z.p0 + 3.0 * (z.c1 - z.c2)};
-}
-
 }  // namespace curves::engine

@@ -6,19 +6,21 @@
 
 #include <utility>
 
+// Hot evaluation paths must inline into sampling loops, where GCC's -O2 heuristics would not.
+#if defined(__GNUC__)
+#define CURVES_ALWAYS_INLINE [[gnu::always_inline]] inline
+#else
+#define CURVES_ALWAYS_INLINE inline
+#endif
+
 namespace curves::engine {
 
 struct CubicBezier {
     Vec3 p0 = Vec3::Zero(), c1 = Vec3::Zero(), c2 = Vec3::Zero(), p3 = Vec3::Zero();
 
-    [[nodiscard]] Vec3 point(double t) const
-    {
-        const double s = 1.0 - t;
-        const double b0 = s * s * s, b1 = 3.0 * s * s * t, b2 = 3.0 * s * t * t, b3 = t * t * t;
-        return Vec3(b0 * p0.x() + b1 * c1.x() + b2 * c2.x() + b3 * p3.x(),
-                    b0 * p0.y() + b1 * c1.y() + b2 * c2.y() + b3 * p3.y(),
-                    b0 * p0.z() + b1 * c1.z() + b2 * c2.z() + b3 * p3.z());
-    }
+    // Horner's rule in the power basis about the nearer end (t from p0, or 1 - t from p3): both
+    // ends are exact, half the work of the Bernstein form, within a few ulps of it elsewhere.
+    [[nodiscard]] CURVES_ALWAYS_INLINE Vec3 point(double t) const;
     // dP/dt and d²P/dt².
     [[nodiscard]] Vec3 derivative(double t) const;
     [[nodiscard]] Vec3 secondDerivative(double t) const;
@@ -41,7 +43,16 @@ struct CubicBezier {
 // Power-basis coefficients a + b t + c t² + d t³ of a Bézier (the chapter's form).
 struct CubicCoefficients {
     Vec3 a, b, c, d;
+    [[nodiscard]] CURVES_ALWAYS_INLINE Vec3 at(double t) const { return a + t * (b + t * (c + t * d)); }
 };
-[[nodiscard]] CubicCoefficients powerBasis(const CubicBezier& bezier);
+[[nodiscard]] CURVES_ALWAYS_INLINE CubicCoefficients powerBasis(const CubicBezier& z)
+{
+    return {z.p0, 3.0 * (z.c1 - z.p0), 3.0 * (z.p0 - 2.0 * z.c1 + z.c2), z.p3 - z.p0 + 3.0 * (z.c1 - z.c2)};
+}
+
+Vec3 CubicBezier::point(double t) const
+{
+    return t <= 0.5 ? powerBasis(*this).at(t) : powerBasis(reversed()).at(1.0 - t);
+}
 
 }  // namespace curves::engine

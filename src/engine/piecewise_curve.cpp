@@ -109,7 +109,7 @@ std::span<const CubicBezier> PiecewiseCurve::segmentPieces(int segment) const
     return {m_bezier.data() + first, last - first};
 }
 
-Vec3 PiecewiseCurve::point(int segment, double t) const
+Vec3 PiecewiseCurve::graphOrClampedPoint(int segment, double t) const
 {
     if (m_segmentCount == 0)
         return Vec3::Zero();

@@ -52,9 +52,21 @@ public:
     static constexpr double maxPolynomialConditioning = 1e9;
 
     // Exact evaluation at (segment, t), t in [0, 1]; out-of-range arguments are clamped.
-    [[nodiscard]] Vec3 point(int segment, double t) const;
+    // Inline for parametric kinds (a few nanoseconds: it is the sampling hot path).
+    [[nodiscard]] CURVES_ALWAYS_INLINE Vec3 point(int segment, double t) const
+    {
+        if (!isGraphKind(m_kind) && segment >= 0 && segment < m_segmentCount) [[likely]]
+            return m_bezier[static_cast<std::size_t>(segment)].point(t < 0.0 ? 0.0 : t > 1.0 ? 1.0 : t);
+        return graphOrClampedPoint(segment, t);
+    }
     [[nodiscard]] Vec3 derivative(int segment, double t) const;        // dP/dt
     [[nodiscard]] Vec3 secondDerivative(int segment, double t) const;  // d²P/dt²
+
+    // Calls visit(segment, t, point) for `perSegment` (at least 2) parameters
+    // t = k / (perSegment - 1) of every segment in order, ends included, with the values point()
+    // gives. Each segment is expanded once, so this is the fast way to sample a curve.
+    template <typename Visit>
+    void forEachSample(int perSegment, Visit&& visit) const;
 
     // The drawing geometry in curve order: one piece per segment when exact.
     [[nodiscard]] const std::vector<CubicBezier>& bezier() const noexcept { return m_bezier; }
@@ -69,6 +81,7 @@ private:
     [[nodiscard]] static BuildResult assemble(const CurveSpec& spec, std::vector<CubicBezier> storage);
     [[nodiscard]] std::optional<SpecError> buildPolynomial(const CurveSpec& spec);
     [[nodiscard]] int clampSegment(int segment) const noexcept;
+    [[nodiscard]] Vec3 graphOrClampedPoint(int segment, double t) const;
 
     CurveKind m_kind = CurveKind::Natural;
     int m_dimension = 2;
@@ -81,5 +94,30 @@ private:
     double m_approximationError = 0.0;
     std::vector<std::string> m_warnings;
 };
+
+template <typename Visit>
+void PiecewiseCurve::forEachSample(int perSegment, Visit&& visit) const
+{
+    const int n = perSegment < 2 ? 2 : perSegment;
+    std::vector<double> ts(static_cast<std::size_t>(n));
+    int split = 0;  // samples [0, split) use the expansion about p0, as point() does for t <= 0.5
+    for (int k = 0; k < n; ++k) {
+        ts[static_cast<std::size_t>(k)] = double(k) / double(n - 1);
+        split += ts[static_cast<std::size_t>(k)] <= 0.5 ? 1 : 0;
+    }
+    for (int s = 0; s < m_segmentCount; ++s) {
+        if (isGraphKind(m_kind)) {
+            for (int k = 0; k < n; ++k)
+                visit(s, ts[static_cast<std::size_t>(k)], point(s, ts[static_cast<std::size_t>(k)]));
+            continue;
+        }
+        const CubicBezier& z = m_bezier[static_cast<std::size_t>(s)];
+        const CubicCoefficients head = powerBasis(z), tail = powerBasis(z.reversed());
+        for (int k = 0; k < split; ++k)
+            visit(s, ts[static_cast<std::size_t>(k)], head.at(ts[static_cast<std::size_t>(k)]));
+        for (int k = split; k < n; ++k)
+            visit(s, ts[static_cast<std::size_t>(k)], tail.at(1.0 - ts[static_cast<std::size_t>(k)]));
+    }
+}
 
 }  // namespace curves::engine

@@ -8,6 +8,7 @@ foreach(test
         tst_bspline
         tst_analysis
         tst_local_rebuild
-        tst_polynomial)
+        tst_polynomial
+        tst_sampling)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::engine)
 endforeach()
