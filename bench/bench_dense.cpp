@@ -27,7 +27,7 @@ void BM_DenseClosed(benchmark::State& state) { denseSolve(state, true); }
 
 void sizes(benchmark::internal::Benchmark* b)
 {
-    for (int n : {100, 200, 400, 1000, 2000})
+    for (int n : {100, 150, 200, 300, 400, 1000, 2000})
         b->Arg(n);
     b->Unit(benchmark::kMillisecond);
 }

@@ -48,7 +48,7 @@ public:
     // (the diagonal of its x range and sampled y range).
     static constexpr double approximationTolerance = 1e-7;
     // A polynomial whose Lebesgue constant (rounding amplification) exceeds this is refused: its
-    // values would not be meaningful in double precision (about 37 equispaced points).
+    // values would not be meaningful in double precision (38 equispaced points pass, 39 do not).
     static constexpr double maxPolynomialConditioning = 1e9;
 
     // Exact evaluation at (segment, t), t in [0, 1]; out-of-range arguments are clamped.
