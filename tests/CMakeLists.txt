@@ -12,3 +12,4 @@ function(curves_add_test name)
 endfunction()
 
 add_subdirectory(engine)
+add_subdirectory(model)

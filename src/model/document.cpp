@@ -1,0 +1,346 @@
+#include "model/document.h"
+
+#include <QtGlobal>
+
+#include <algorithm>
+#include <climits>
+
+namespace curves::model {
+
+namespace {
+
+engine::BuildResult solve(const engine::CurveSpec& spec)
+{
+    return engine::PiecewiseCurve::build(spec);
+}
+
+CurveChanges specChanges(const engine::CurveSpec& a, const engine::CurveSpec& b)
+{
+    CurveChanges c;
+    if (a.kind != b.kind)
+        c |= CurveChange::Kind;
+    if (a.closed != b.closed)
+        c |= CurveChange::Closed;
+    if (a.dimension != b.dimension)
+        c |= CurveChange::Dimension;
+    if (a.parameterization != b.parameterization)
+        c |= CurveChange::Parameterization;
+    if (a.tension != b.tension)
+        c |= CurveChange::Tension;
+    if (!(a.start == b.start) || !(a.end == b.end))
+        c |= CurveChange::EndConditions;
+    if (a.points != b.points || a.tangents != b.tangents)
+        c |= CurveChange::Points;
+    return c;
+}
+
+}  // namespace
+
+Document::Document(QObject* parent) : QObject(parent) {}
+
+Document::~Document() = default;
+
+int Document::rowOf(CurveId id) const noexcept
+{
+    const auto& c = m_project.curves;
+    const auto it = std::find_if(c.begin(), c.end(), [id](const CurveData& d) { return d.id == id; });
+    return it == c.end() ? -1 : static_cast<int>(it - c.begin());
+}
+
+int Document::requireRow(CurveId id) const
+{
+    const int row = rowOf(id);
+    Q_ASSERT_X(row >= 0, "Document", "a command refers to a curve that is not in the document");
+    return row;
+}
+
+const CurveData* Document::curve(CurveId id) const noexcept
+{
+    const int row = rowOf(id);
+    return row < 0 ? nullptr : &m_project.curves[static_cast<std::size_t>(row)];
+}
+
+const engine::PiecewiseCurve* Document::solved(CurveId id) const noexcept
+{
+    const int row = rowOf(id);
+    return row < 0 ? nullptr : std::get_if<engine::PiecewiseCurve>(&m_geometry[static_cast<std::size_t>(row)]);
+}
+
+const engine::SpecError* Document::problem(CurveId id) const noexcept
+{
+    const int row = rowOf(id);
+    return row < 0 ? nullptr : std::get_if<engine::SpecError>(&m_geometry[static_cast<std::size_t>(row)]);
+}
+
+void Document::reset(Project project)
+{
+    emit modelAboutToBeReset();
+    m_undoStack.clear();
+    m_nextId = 1;
+    for (CurveData& c : project.curves)
+        c.id = allocateId();
+    m_project = std::move(project);
+    m_geometry.clear();
+    for (const CurveData& c : m_project.curves)
+        m_geometry.push_back(solve(c.spec));
+    emit modelReset();
+}
+
+void Document::resolveAll(int row)
+{
+    const auto r = static_cast<std::size_t>(row);
+    m_geometry[r] = solve(m_project.curves[r].spec);
+    const auto* curve = std::get_if<engine::PiecewiseCurve>(&m_geometry[r]);
+    emit geometryChanged(m_project.curves[r].id, 0, curve ? curve->segmentCount() : 0);
+}
+
+void Document::resolvePoints(int row, int firstPoint, int lastPoint)
+{
+    const auto r = static_cast<std::size_t>(row);
+    const engine::CurveSpec& spec = m_project.curves[r].spec;
+    auto* previous = std::get_if<engine::PiecewiseCurve>(&m_geometry[r]);
+    if (!previous || !engine::isLocalKind(spec.kind)) {
+        if (previous)  // a global re-solve reuses the previous curve's storage
+            m_geometry[r] = engine::PiecewiseCurve::rebuild(std::move(*previous), spec, firstPoint, lastPoint);
+        else
+            m_geometry[r] = solve(spec);
+        const auto* curve = std::get_if<engine::PiecewiseCurve>(&m_geometry[r]);
+        emit geometryChanged(m_project.curves[r].id, 0, curve ? curve->segmentCount() : 0);
+        return;
+    }
+    m_geometry[r] = engine::PiecewiseCurve::rebuild(std::move(*previous), spec, firstPoint, lastPoint);
+    const auto* curve = std::get_if<engine::PiecewiseCurve>(&m_geometry[r]);
+    const engine::SegmentRange range = curve ? engine::segmentsShapedBy(spec, firstPoint, lastPoint) : engine::SegmentRange{};
+    emit geometryChanged(m_project.curves[r].id, range.first, range.count);
+}
+
+void Document::insertCurve(CurveData curve, int row)
+{
+    row = std::clamp(row, 0, curveCount());
+    if (!curve.id.isValid())
+        curve.id = allocateId();
+    emit curveAboutToBeInserted(row);
+    const CurveId id = curve.id;
+    m_geometry.insert(m_geometry.begin() + row, solve(curve.spec));
+    m_project.curves.insert(m_project.curves.begin() + row, std::move(curve));
+    emit curveInserted(id, row);
+}
+
+CurveData Document::takeCurve(CurveId id)
+{
+    const int row = requireRow(id);
+    if (row < 0)
+        return {};
+    emit curveAboutToBeRemoved(id, row);
+    CurveData taken = std::move(m_project.curves[static_cast<std::size_t>(row)]);
+    m_project.curves.erase(m_project.curves.begin() + row);
+    m_geometry.erase(m_geometry.begin() + row);
+    emit curveRemoved(id, row);
+    return taken;
+}
+
+void Document::moveCurve(CurveId id, int toRow)
+{
+    const int from = requireRow(id);
+    if (from < 0)
+        return;
+    toRow = std::clamp(toRow, 0, curveCount() - 1);
+    if (from == toRow)
+        return;
+    emit curveAboutToBeMoved(id, from, toRow);
+    auto rotate = [&](auto& v) {
+        if (from < toRow)
+            std::rotate(v.begin() + from, v.begin() + from + 1, v.begin() + toRow + 1);
+        else
+            std::rotate(v.begin() + toRow, v.begin() + from, v.begin() + from + 1);
+    };
+    rotate(m_project.curves);
+    rotate(m_geometry);
+    emit curveMoved(id, from, toRow);
+}
+
+void Document::setPoints(CurveId id, std::span<const int> indices, std::span<const engine::Vec3> points)
+{
+    const int row = requireRow(id);
+    if (row < 0)
+        return;
+    auto& spec = m_project.curves[static_cast<std::size_t>(row)].spec;
+    int lo = INT_MAX, hi = -1;
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+        spec.points[static_cast<std::size_t>(indices[k])] = canonical(points[k]);
+        lo = std::min(lo, indices[k]);
+        hi = std::max(hi, indices[k]);
+    }
+    if (hi < 0)
+        return;
+    resolvePoints(row, lo, hi);
+    emit pointsChanged(id, lo, hi);
+}
+
+void Document::setTangents(CurveId id, std::span<const int> indices, std::span<const engine::Vec3> tangents)
+{
+    const int row = requireRow(id);
+    if (row < 0)
+        return;
+    auto& spec = m_project.curves[static_cast<std::size_t>(row)].spec;
+    int lo = INT_MAX, hi = -1;
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+        spec.tangents[static_cast<std::size_t>(indices[k])] = canonical(tangents[k]);
+        lo = std::min(lo, indices[k]);
+        hi = std::max(hi, indices[k]);
+    }
+    if (hi < 0)
+        return;
+    resolvePoints(row, lo, hi);
+    emit pointsChanged(id, lo, hi);
+}
+
+void Document::insertPoints(CurveId id, std::span<const PointRun> runs)
+{
+    const int row = requireRow(id);
+    if (row < 0 || runs.empty())
+        return;
+    auto& spec = m_project.curves[static_cast<std::size_t>(row)].spec;
+    const bool notify = int(runs.size()) <= maxNotifiedRuns;
+    for (const PointRun& run : runs) {
+        const int count = static_cast<int>(run.points.size());
+        if (notify)
+            emit pointsAboutToBeInserted(id, run.index, count);
+        auto at = spec.points.insert(spec.points.begin() + run.index, run.points.begin(), run.points.end());
+        for (int k = 0; k < count; ++k, ++at)
+            *at = canonical(*at);
+        if (!run.tangents.empty()) {
+            const int t = std::min<int>(run.index, int(spec.tangents.size()));
+            auto m = spec.tangents.insert(spec.tangents.begin() + t, run.tangents.begin(), run.tangents.end());
+            for (std::size_t k = 0; k < run.tangents.size(); ++k, ++m)
+                *m = canonical(*m);
+        }
+        if (notify)
+            emit pointsInserted(id, run.index, count);
+    }
+    resolveAll(row);  // the segment count changed: every later segment index moved
+    if (!notify)
+        emit curveChanged(id, CurveChange::Points);
+}
+
+void Document::removePoints(CurveId id, std::span<const PointRun> runs)
+{
+    const int row = requireRow(id);
+    if (row < 0 || runs.empty())
+        return;
+    auto& spec = m_project.curves[static_cast<std::size_t>(row)].spec;
+    const bool notify = int(runs.size()) <= maxNotifiedRuns;
+    for (auto run = runs.rbegin(); run != runs.rend(); ++run) {  // from the back: indices stay valid
+        const int count = static_cast<int>(run->points.size());
+        if (notify)
+            emit pointsAboutToBeRemoved(id, run->index, count);
+        spec.points.erase(spec.points.begin() + run->index, spec.points.begin() + run->index + count);
+        const int t = std::min<int>(run->index, int(spec.tangents.size()));
+        const int tEnd = std::min<int>(run->index + count, int(spec.tangents.size()));
+        spec.tangents.erase(spec.tangents.begin() + t, spec.tangents.begin() + tEnd);
+        if (notify)
+            emit pointsRemoved(id, run->index, count);
+    }
+    resolveAll(row);
+    if (!notify)
+        emit curveChanged(id, CurveChange::Points);
+}
+
+void Document::setSpec(CurveId id, engine::CurveSpec spec)
+{
+    const int row = requireRow(id);
+    if (row < 0)
+        return;
+    auto& current = m_project.curves[static_cast<std::size_t>(row)].spec;
+    for (engine::Vec3& p : spec.points)
+        p = canonical(p);
+    for (engine::Vec3& m : spec.tangents)
+        m = canonical(m);
+    const CurveChanges changes = specChanges(current, spec);
+    if (!changes)
+        return;
+    current = std::move(spec);
+    resolveAll(row);
+    emit curveChanged(id, changes);
+}
+
+void Document::setProperties(CurveId id, const CurveProperties& properties)
+{
+    const int row = requireRow(id);
+    if (row < 0)
+        return;
+    auto& spec = m_project.curves[static_cast<std::size_t>(row)].spec;
+    const engine::CurveSpec before = withProperties(engine::CurveSpec{}, propertiesOf(spec));
+    const CurveChanges changes = specChanges(before, withProperties(engine::CurveSpec{}, properties));
+    if (!changes)
+        return;
+    spec = withProperties(std::move(spec), properties);
+    resolveAll(row);
+    emit curveChanged(id, changes);
+}
+
+void Document::setName(CurveId id, QString name)
+{
+    const int row = requireRow(id);
+    if (row < 0)
+        return;
+    CurveData& c = m_project.curves[static_cast<std::size_t>(row)];
+    if (c.name == name)
+        return;
+    c.name = std::move(name);
+    emit curveChanged(id, CurveChange::Name);
+}
+
+void Document::setStyle(CurveId id, CurveStyle style)
+{
+    const int row = requireRow(id);
+    if (row < 0)
+        return;
+    CurveData& c = m_project.curves[static_cast<std::size_t>(row)];
+    if (c.style == style)
+        return;
+    c.style = style;
+    emit curveChanged(id, CurveChange::Style);
+}
+
+void Document::setVisible(CurveId id, bool visible)
+{
+    const int row = requireRow(id);
+    if (row < 0)
+        return;
+    CurveData& c = m_project.curves[static_cast<std::size_t>(row)];
+    if (c.visible == visible)
+        return;
+    c.visible = visible;
+    emit curveChanged(id, CurveChange::Visibility);
+}
+
+void Document::setLocked(CurveId id, bool locked)
+{
+    const int row = requireRow(id);
+    if (row < 0)
+        return;
+    CurveData& c = m_project.curves[static_cast<std::size_t>(row)];
+    if (c.locked == locked)
+        return;
+    c.locked = locked;
+    emit curveChanged(id, CurveChange::Lock);
+}
+
+void Document::setUnits(Units units)
+{
+    if (m_project.units == units)
+        return;
+    m_project.units = units;
+    emit documentPropertiesChanged();
+}
+
+void Document::setTitle(QString title)
+{
+    if (m_project.title == title)
+        return;
+    m_project.title = std::move(title);
+    emit documentPropertiesChanged();
+}
+
+}  // namespace curves::model

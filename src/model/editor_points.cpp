@@ -1,0 +1,211 @@
+// Editor: point edits. Bézier curves keep their anchor, control, control, anchor structure: a new
+// point arrives as an anchor with two controls, and deleting an anchor takes its two controls.
+
+#include "model/editor.h"
+
+#include "engine/conversion.h"
+#include "model/commands/insert_points_command.h"
+#include "model/commands/move_points_command.h"
+#include "model/commands/remove_points_command.h"
+#include "model/commands/set_spec_command.h"
+#include "model/macro_guard.h"
+
+#include <QCoreApplication>
+
+#include <algorithm>
+
+namespace curves::model {
+
+namespace {
+
+using engine::CurveKind;
+using engine::Vec3;
+
+QString tr(const char* text)
+{
+    return QCoreApplication::translate("Editor", text);
+}
+
+QString pointsText(const char* one, const char* many, const std::vector<int>& indices)
+{
+    return indices.size() == 1 ? tr(one).arg(indices.front()) : tr(many).arg(indices.size());
+}
+
+// Anchor, control, control for a straight Bézier segment from `from` to `to` (controls at thirds).
+std::vector<Vec3> straightBezierTail(const Vec3& from, const Vec3& to)
+{
+    return {from + (to - from) / 3.0, from + 2.0 * (to - from) / 3.0, to};
+}
+
+// A tangent for a new Hermite point between its neighbours (Catmull-Rom style).
+Vec3 neighbourTangent(const engine::CurveSpec& spec, int index)
+{
+    const int n = static_cast<int>(spec.points.size());
+    if (n == 0)
+        return Vec3(1, 0, 0);
+    const Vec3& before = spec.points[static_cast<std::size_t>(std::clamp(index - 1, 0, n - 1))];
+    const Vec3& after = spec.points[static_cast<std::size_t>(std::clamp(index, 0, n - 1))];
+    const Vec3 m = 0.5 * (after - before);
+    return m.squaredNorm() > 0.0 ? m : Vec3(1, 0, 0);
+}
+
+// The points a deletion really removes: a Bézier anchor goes with its two controls, a lone
+// control cannot go (the curve would lose its structure).
+std::vector<int> expandedForBezier(const engine::CurveSpec& spec, const std::vector<int>& indices)
+{
+    const int n = static_cast<int>(spec.points.size());
+    std::vector<int> out;
+    for (int i : indices) {
+        if (i % 3 != 0)
+            continue;
+        if (!spec.closed && i == 0)
+            out.insert(out.end(), {0, 1, 2});
+        else if (!spec.closed && i == n - 1)
+            out.insert(out.end(), {n - 3, n - 2, n - 1});
+        else
+            out.insert(out.end(), {(i - 1 + n) % n, i, (i + 1) % n});
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    out.erase(std::remove_if(out.begin(), out.end(), [n](int i) { return i < 0 || i >= n; }), out.end());
+    return out;
+}
+
+}  // namespace
+
+bool Editor::appendPoint(CurveId id, const Vec3& p)
+{
+    const CurveData* c = editable(id);
+    if (!c)
+        return false;
+    const engine::CurveSpec& spec = c->spec;
+    const int n = static_cast<int>(spec.points.size());
+    const Vec3 point = spec.dimension == 2 ? Vec3(p.x(), p.y(), 0.0) : p;
+    PointRun run{n, {point}, {}};
+    if (spec.kind == CurveKind::Bezier && n > 0) {
+        // a new anchor with straight controls; a closed curve gets it before its closing segment
+        const int anchor = spec.closed ? n - 3 : n - 1;
+        run.index = spec.closed ? n - 2 : n;
+        run.points = straightBezierTail(spec.points[static_cast<std::size_t>(std::max(anchor, 0))], point);
+    }
+    if (spec.kind == CurveKind::Hermite)
+        run.tangents = {n > 0 ? Vec3(point - spec.points.back()) : Vec3(1, 0, 0)};
+    m_document.undoStack().push(new InsertPointsCommand(m_document, id, {run}, tr("Add point %1").arg(run.index)));
+    return true;
+}
+
+bool Editor::insertPoint(CurveId id, int index, const Vec3& p)
+{
+    const CurveData* c = editable(id);
+    if (!c)
+        return false;
+    const engine::CurveSpec& spec = c->spec;
+    index = std::clamp(index, 0, static_cast<int>(spec.points.size()));
+    const Vec3 point = spec.dimension == 2 ? Vec3(p.x(), p.y(), 0.0) : p;
+    PointRun run{index, {point}, {}};
+    if (spec.kind == CurveKind::Hermite)
+        run.tangents = {neighbourTangent(spec, index)};
+    m_document.undoStack().push(new InsertPointsCommand(m_document, id, {run}, tr("Insert point %1").arg(index)));
+    return true;
+}
+
+std::optional<int> Editor::insertPointOnCurve(CurveId id, int segment, double t)
+{
+    const CurveData* c = editable(id);
+    const engine::PiecewiseCurve* curve = m_document.solved(id);
+    if (!c || !curve || curve->segmentCount() == 0)
+        return std::nullopt;
+    const engine::PointInsertion insertion = engine::insertedOnCurve(c->spec, *curve, segment, t);
+    const QString text = tr("Insert point on %1").arg(c->name);
+    if (c->spec.kind != CurveKind::Bezier) {
+        PointRun run{insertion.index, {insertion.spec.points[static_cast<std::size_t>(insertion.index)]}, {}};
+        if (c->spec.kind == CurveKind::Hermite)
+            run.tangents = {insertion.spec.tangents[static_cast<std::size_t>(insertion.index)]};
+        m_document.undoStack().push(new InsertPointsCommand(m_document, id, {run}, text));
+        return insertion.index;
+    }
+    // an exact split: the segment's two controls move, an anchor with two controls is inserted
+    const int base = 3 * std::clamp(segment, 0, curve->segmentCount() - 1);
+    const int n = static_cast<int>(c->spec.points.size());
+    const std::vector<int> controls{base + 1, (base + 2) % n};
+    const std::vector<Vec3> moved{insertion.spec.points[static_cast<std::size_t>(base + 1)],
+                                  insertion.spec.points[static_cast<std::size_t>(base + 5) % insertion.spec.points.size()]};
+    const MacroGuard macro(m_document.undoStack(), text);
+    m_document.undoStack().push(new MovePointsCommand(m_document, id, MovePointsCommand::Target::Points, controls,
+                                                      moved, 0, text));
+    PointRun run{base + 2, {insertion.spec.points.begin() + base + 2, insertion.spec.points.begin() + base + 5}, {}};
+    m_document.undoStack().push(new InsertPointsCommand(m_document, id, {run}, text));
+    return insertion.index;
+}
+
+bool Editor::movePoints(CurveId id, std::vector<int> indices, std::vector<Vec3> to, quint64 gesture)
+{
+    const CurveData* c = editable(id);
+    if (!c || indices.empty() || indices.size() != to.size())
+        return false;
+    const int n = static_cast<int>(c->spec.points.size());
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+        if (indices[k] < 0 || indices[k] >= n)
+            return false;
+        if (c->spec.dimension == 2)
+            to[k].z() = 0.0;
+    }
+    const QString text = pointsText("Move point %1", "Move %1 points", indices);
+    m_document.undoStack().push(new MovePointsCommand(m_document, id, MovePointsCommand::Target::Points,
+                                                      std::move(indices), std::move(to), gesture, text));
+    return true;
+}
+
+bool Editor::setPointCoordinates(CurveId id, int index, const Vec3& p)
+{
+    const CurveData* c = editable(id);
+    if (!c || index < 0 || index >= static_cast<int>(c->spec.points.size()))
+        return false;
+    const Vec3 point = c->spec.dimension == 2 ? Vec3(p.x(), p.y(), 0.0) : p;
+    m_document.undoStack().push(new MovePointsCommand(m_document, id, MovePointsCommand::Target::Points, {index},
+                                                      {point}, 0, tr("Set point %1").arg(index)));
+    return true;
+}
+
+bool Editor::moveTangent(CurveId id, int index, const Vec3& tangent, quint64 gesture)
+{
+    const CurveData* c = editable(id);
+    if (!c || index < 0 || index >= static_cast<int>(c->spec.tangents.size()))
+        return false;
+    const Vec3 m = c->spec.dimension == 2 ? Vec3(tangent.x(), tangent.y(), 0.0) : tangent;
+    m_document.undoStack().push(new MovePointsCommand(m_document, id, MovePointsCommand::Target::Tangents, {index},
+                                                      {m}, gesture, tr("Set tangent %1").arg(index)));
+    return true;
+}
+
+bool Editor::deletePoints(CurveId id, std::vector<int> indices)
+{
+    const CurveData* c = editable(id);
+    if (!c)
+        return false;
+    const int n = static_cast<int>(c->spec.points.size());
+    indices.erase(std::remove_if(indices.begin(), indices.end(), [n](int i) { return i < 0 || i >= n; }), indices.end());
+    if (c->spec.kind == CurveKind::Bezier)
+        indices = expandedForBezier(c->spec, indices);
+    if (indices.empty())
+        return false;
+    const QString text = pointsText("Delete point %1", "Delete %1 points", indices);
+    const bool wrapsFirstAnchor = c->spec.kind == CurveKind::Bezier && c->spec.closed && indices.front() == 0 &&
+                                  indices.back() == n - 1;
+    if (wrapsFirstAnchor) {
+        // the first anchor of a closed Bézier: keep anchors at multiples of three by rotating
+        engine::CurveSpec spec = c->spec;
+        std::vector<Vec3> kept;
+        for (int i = 0; i < n; ++i)
+            if (!std::binary_search(indices.begin(), indices.end(), i))
+                kept.push_back(spec.points[static_cast<std::size_t>(i)]);
+        std::rotate(kept.begin(), kept.begin() + 1, kept.end());  // start at the next anchor
+        spec.points = std::move(kept);
+        m_document.undoStack().push(new SetSpecCommand(m_document, id, std::move(spec), text));
+        return true;
+    }
+    m_document.undoStack().push(new RemovePointsCommand(m_document, id, std::move(indices), text));
+    return true;
+}
+
+}  // namespace curves::model

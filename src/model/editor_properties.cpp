@@ -1,0 +1,149 @@
+// Editor: curve options and whole-curve operations (conversion, closing, reversal).
+
+#include "model/editor.h"
+
+#include "engine/conversion.h"
+#include "model/commands/set_properties_command.h"
+#include "model/commands/set_spec_command.h"
+#include "model/kind_names.h"
+
+#include <QCoreApplication>
+
+namespace curves::model {
+
+namespace {
+
+using engine::CurveKind;
+using engine::Vec3;
+
+QString tr(const char* text)
+{
+    return QCoreApplication::translate("Editor", text);
+}
+
+}  // namespace
+
+bool Editor::convertKind(CurveId id, CurveKind kind)
+{
+    const CurveData* c = editable(id);
+    if (!c || c->spec.kind == kind)
+        return false;
+    const engine::PiecewiseCurve* curve = m_document.solved(id);
+    engine::CurveSpec spec = engine::convertedSpec(c->spec, curve ? *curve : engine::PiecewiseCurve(), kind);
+    if (engine::isGraphKind(kind))
+        spec.dimension = 2;
+    if (kind == CurveKind::CatmullRom && spec.parameterization == engine::Parameterization::Uniform &&
+        c->spec.kind != CurveKind::Natural)
+        spec.parameterization = engine::Parameterization::Centripetal;  // the one without cusps
+    const QString text = tr("Convert %1 to %2").arg(c->name, kindDisplayName(kind));
+    m_document.undoStack().push(new SetSpecCommand(m_document, id, std::move(spec), text));
+    return true;
+}
+
+bool Editor::setClosed(CurveId id, bool closed)
+{
+    const CurveData* c = editable(id);
+    if (!c || c->spec.closed == closed || (closed && engine::isGraphKind(c->spec.kind)))
+        return false;
+    const QString text = closed ? tr("Close %1").arg(c->name) : tr("Open %1").arg(c->name);
+    if (c->spec.kind == CurveKind::Bezier && !c->spec.points.empty()) {
+        // keep 3k+1 <-> 3k: closing adds a straight closing segment, opening repeats the first anchor
+        engine::CurveSpec spec = c->spec;
+        spec.closed = closed;
+        if (closed) {
+            const Vec3 from = spec.points.back(), to = spec.points.front();
+            if (spec.points.size() % 3 == 1) {
+                spec.points.push_back(from + (to - from) / 3.0);
+                spec.points.push_back(from + 2.0 * (to - from) / 3.0);
+            }
+        } else if (spec.points.size() % 3 == 0) {
+            spec.points.push_back(spec.points.front());
+        }
+        m_document.undoStack().push(new SetSpecCommand(m_document, id, std::move(spec), text));
+        return true;
+    }
+    CurveProperties p = propertiesOf(c->spec);
+    p.closed = closed;
+    m_document.undoStack().push(new SetPropertiesCommand(m_document, id, p, 0, text));
+    return true;
+}
+
+bool Editor::setParameterization(CurveId id, engine::Parameterization param)
+{
+    const CurveData* c = editable(id);
+    if (!c || c->spec.parameterization == param)
+        return false;
+    CurveProperties p = propertiesOf(c->spec);
+    p.parameterization = param;
+    const QString text = tr("Set parameterization to %1").arg(parameterizationDisplayName(param).toLower());
+    m_document.undoStack().push(new SetPropertiesCommand(m_document, id, p, 0, text));
+    return true;
+}
+
+bool Editor::setTension(CurveId id, double tension, quint64 gesture)
+{
+    const CurveData* c = editable(id);
+    if (!c || !(tension >= -1.0 && tension <= 1.0))
+        return false;
+    CurveProperties p = propertiesOf(c->spec);
+    if (p.tension == tension)
+        return false;
+    p.tension = canonical(tension);
+    const QString text = tr("Set tension to %1").arg(tension, 0, 'f', 2);
+    m_document.undoStack().push(new SetPropertiesCommand(m_document, id, p, gesture, text));
+    return true;
+}
+
+bool Editor::setEndCondition(CurveId id, bool atEnd, const engine::EndCondition& condition)
+{
+    const CurveData* c = editable(id);
+    if (!c)
+        return false;
+    CurveProperties p = propertiesOf(c->spec);
+    engine::EndCondition& target = atEnd ? p.end : p.start;
+    if (target == condition)
+        return false;
+    target = condition;
+    target.derivative = canonical(condition.derivative);
+    target.slope = canonical(condition.slope);
+    const QString which = atEnd ? tr("end") : tr("start");
+    const QString text = condition.type == engine::EndCondition::Type::Clamped ? tr("Clamp %1 of %2").arg(which, c->name)
+                                                                                 : tr("Make %1 of %2 natural").arg(which, c->name);
+    m_document.undoStack().push(new SetPropertiesCommand(m_document, id, p, 0, text));
+    return true;
+}
+
+bool Editor::setDimension(CurveId id, int dimension)
+{
+    const CurveData* c = editable(id);
+    if (!c || c->spec.dimension == dimension || (dimension != 2 && dimension != 3) ||
+        (dimension == 3 && engine::isGraphKind(c->spec.kind)))
+        return false;
+    engine::CurveSpec spec = c->spec;
+    spec.dimension = dimension;
+    if (dimension == 2) {  // flatten onto the plane z = 0
+        for (Vec3& p : spec.points)
+            p.z() = 0.0;
+        for (Vec3& m : spec.tangents)
+            m.z() = 0.0;
+        spec.start.derivative.z() = 0.0;
+        spec.end.derivative.z() = 0.0;
+    }
+    const QString text = dimension == 3 ? tr("Make %1 3-D").arg(c->name) : tr("Flatten %1 to 2-D").arg(c->name);
+    m_document.undoStack().push(new SetSpecCommand(m_document, id, std::move(spec), text));
+    return true;
+}
+
+bool Editor::reverse(CurveId id)
+{
+    const CurveData* c = editable(id);
+    if (!c)
+        return false;
+    std::optional<engine::CurveSpec> spec = engine::reversedSpec(c->spec);
+    if (!spec)
+        return false;
+    m_document.undoStack().push(new SetSpecCommand(m_document, id, std::move(*spec), tr("Reverse %1").arg(c->name)));
+    return true;
+}
+
+}  // namespace curves::model

@@ -1,0 +1,47 @@
+#pragma once
+// What the user has selected: the current curve and a set of its points. Selection is not an
+// edit (it never enters the undo stack), as in CAD programs. It follows the document: points
+// inserted or removed shift the selected indices, and a removed curve drops out.
+
+#include "model/document.h"
+
+#include <QObject>
+
+#include <vector>
+
+namespace curves::model {
+
+class Selection final : public QObject {
+    Q_OBJECT
+    Q_DISABLE_COPY_MOVE(Selection)
+
+public:
+    enum class Mode { Replace, Add, Toggle };
+
+    explicit Selection(const Document& document, QObject* parent = nullptr);
+
+    [[nodiscard]] CurveId currentCurve() const noexcept { return m_current; }
+    void setCurrentCurve(CurveId id);
+
+    // Selected points of the current curve, ascending.
+    [[nodiscard]] const std::vector<int>& points() const noexcept { return m_points; }
+    [[nodiscard]] bool isSelected(int index) const;
+    void selectPoints(std::vector<int> indices, Mode mode = Mode::Replace);
+    void selectAllPoints();
+    void clearPoints();
+
+signals:
+    void currentCurveChanged(curves::model::CurveId id);
+    void pointsSelectionChanged();
+
+private:
+    void onPointsInserted(CurveId id, int first, int count);
+    void onPointsRemoved(CurveId id, int first, int count);
+    void setPoints(std::vector<int> sortedUnique);
+
+    const Document& m_document;
+    CurveId m_current;
+    std::vector<int> m_points;
+};
+
+}  // namespace curves::model
