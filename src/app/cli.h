@@ -1,0 +1,23 @@
+#pragma once
+// The headless command line: --sample, --export, --help, --version. Needs no display and no
+// QGuiApplication (the project file, CSV and SVG are all text).
+
+#include <QStringList>
+
+class QIODevice;
+
+namespace curves::app {
+
+enum ExitCode : int {
+    Success = 0,
+    InvalidInput = 2,  // bad file, bad option, unwritable output: one message on stderr, nothing on stdout
+};
+
+// True if `arguments` ask for a headless action (so main() need not start the window).
+[[nodiscard]] bool isHeadless(const QStringList& arguments);
+
+// Runs a headless action; arguments[0] is the program name. Output goes to `out` (stdout),
+// messages to `err` (stderr).
+[[nodiscard]] int runCli(const QStringList& arguments, QIODevice& out, QIODevice& err);
+
+}  // namespace curves::app

@@ -1,0 +1,12 @@
+# File formats: the project file (read, write, atomic save), CSV sampling and exporters.
+add_library(curves_io STATIC
+    project_file.cpp
+    project_reader.cpp
+    project_writer.cpp
+    sample_csv.cpp
+    svg_writer.cpp
+)
+add_library(curves::io ALIAS curves_io)
+target_include_directories(curves_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(curves_io PUBLIC curves::model PRIVATE curves_warnings)
+target_compile_definitions(curves_io PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)

@@ -1,0 +1,65 @@
+#include "io/project_file.h"
+
+#include "io/project_writer.h"
+
+#include <QCoreApplication>
+#include <QFile>
+#include <QFileInfo>
+#include <QSaveFile>
+
+namespace curves::io {
+
+namespace {
+QString tr(const char* text)
+{
+    return QCoreApplication::translate("ProjectFile", text);
+}
+}  // namespace
+
+std::variant<LoadedProject, Error> loadProject(const QString& path)
+{
+    const QFileInfo info(path);
+    if (!info.exists())
+        return Error{path, QString(), tr("no such file")};
+    if (info.isDir())
+        return Error{path, QString(), tr("is a folder, not a project file")};
+    if (info.size() > maxFileBytes)
+        return Error{path, QString(), tr("is %1 MiB; project files may be at most 256 MiB").arg(info.size() / (1024 * 1024))};
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return Error{path, QString(), tr("cannot be read: %1").arg(file.errorString())};
+    const QByteArray data = file.read(maxFileBytes + 1);
+    if (file.error() != QFileDevice::NoError)
+        return Error{path, QString(), tr("cannot be read: %1").arg(file.errorString())};
+    if (data.size() > maxFileBytes)
+        return Error{path, QString(), tr("is larger than 256 MiB; project files may be at most that")};
+    return readProject(data, path);
+}
+
+std::optional<Error> writeFileAtomically(const QString& path, const QByteArray& data)
+{
+    QSaveFile file(path);
+    // Unbuffered: with Qt's write buffer a short write (full disk, file size limit) is lost at
+    // commit() and a truncated file replaces the old one (seen with Qt 6.4.2); unbuffered, write()
+    // reports the short count and the save is cancelled.
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Unbuffered))
+        return Error{path, QString(), tr("cannot be written: %1").arg(file.errorString())};
+    const qint64 written = file.write(data);
+    if (written != data.size()) {
+        const QString reason = written < 0 || file.error() != QFileDevice::NoError
+                                   ? file.errorString()
+                                   : tr("only %1 of %2 bytes could be written (is the disk full?)").arg(written).arg(data.size());
+        file.cancelWriting();
+        return Error{path, QString(), tr("cannot be written: %1").arg(reason)};
+    }
+    if (!file.commit())
+        return Error{path, QString(), tr("cannot be written: %1").arg(file.errorString())};
+    return std::nullopt;
+}
+
+std::optional<Error> saveProject(const QString& path, const model::Project& project)
+{
+    return writeFileAtomically(path, writeProject(project));
+}
+
+}  // namespace curves::io

@@ -1,0 +1,18 @@
+#pragma once
+// Project files on disk. Loading refuses files over 256 MiB before reading them and reports
+// unreadable files with the system's reason. Saving is atomic (QSaveFile): on any failure (full
+// disk, no permission) the previous file is left as it was and the reason is returned.
+
+#include "io/project_reader.h"
+
+namespace curves::io {
+
+[[nodiscard]] std::variant<LoadedProject, Error> loadProject(const QString& path);
+
+// Nothing on success.
+[[nodiscard]] std::optional<Error> saveProject(const QString& path, const model::Project& project);
+
+// Writes `data` to `path` atomically; used by every exporter too.
+[[nodiscard]] std::optional<Error> writeFileAtomically(const QString& path, const QByteArray& data);
+
+}  // namespace curves::io

@@ -1,0 +1,114 @@
+#include "io/project_writer.h"
+
+#include "engine/curve_kind.h"
+#include "io/project_reader.h"
+
+#include <QLocale>
+
+namespace curves::io {
+
+namespace {
+
+using engine::Vec3;
+
+QByteArray quoted(const QString& s)
+{
+    QByteArray out = "\"";
+    for (const QChar c : s) {
+        const char16_t u = c.unicode();
+        if (u == '"' || u == '\\') {
+            out += '\\';
+            out += char(u);
+        } else if (u == '\n') {
+            out += "\\n";
+        } else if (u == '\t') {
+            out += "\\t";
+        } else if (u < 0x20) {
+            out += "\\u" + QByteArray::number(u, 16).rightJustified(4, '0');
+        } else {
+            out += QString(c).toUtf8();
+        }
+    }
+    return out + '"';
+}
+
+QByteArray vector(const Vec3& v, int dimension)
+{
+    QByteArray out = "[" + formatNumber(v.x()) + ", " + formatNumber(v.y());
+    if (dimension == 3)
+        out += ", " + formatNumber(v.z());
+    return out + "]";
+}
+
+QByteArray vectorList(const std::vector<Vec3>& list, int dimension, const QByteArray& indent)
+{
+    if (list.empty())
+        return "[]";
+    QByteArray out = "[\n";
+    for (std::size_t i = 0; i < list.size(); ++i)
+        out += indent + "  " + vector(list[i], dimension) + (i + 1 < list.size() ? ",\n" : "\n");
+    return out + indent + "]";
+}
+
+QByteArray endCondition(const engine::EndCondition& e, engine::CurveKind kind, int dimension)
+{
+    const bool clamped = e.type == engine::EndCondition::Type::Clamped;
+    QByteArray out = QByteArray("{\"condition\": \"") + (clamped ? "clamped" : "natural") + "\"";
+    // a natural end keeps a slope the user typed, so switching back to clamped finds it again
+    if (kind == engine::CurveKind::Function) {
+        if (clamped || e.slope != 0.0)
+            out += ", \"slope\": " + formatNumber(e.slope);
+    } else if (clamped || !e.derivative.isZero()) {
+        out += ", \"slope\": " + vector(e.derivative, dimension);
+    }
+    return out + "}";
+}
+
+QByteArray curve(const model::CurveData& c)
+{
+    const engine::CurveSpec& s = c.spec;
+    const QByteArray in = "      ";
+    auto line = [&](const char* key, const QByteArray& value) { return in + "\"" + key + "\": " + value + ",\n"; };
+    QByteArray out = "    {\n";
+    out += line("name", quoted(c.name));
+    out += line("kind", quoted(QString::fromLatin1(engine::kindName(s.kind).data())));
+    out += line("closed", s.closed ? "true" : "false");
+    if (s.dimension == 3)
+        out += line("dimension", "3");
+    out += line("parameterization", quoted(QString::fromLatin1(engine::parameterizationName(s.parameterization).data())));
+    out += line("tension", formatNumber(s.tension));
+    out += line("start", endCondition(s.start, s.kind, s.dimension));
+    out += line("end", endCondition(s.end, s.kind, s.dimension));
+    out += line("points", vectorList(s.points, s.dimension, in));
+    if (!s.tangents.empty())
+        out += line("tangents", vectorList(s.tangents, s.dimension, in));
+    out += line("style", "{\"color\": " + quoted(c.style.color.name(QColor::HexRgb)) + ", \"width\": " +
+                             formatNumber(c.style.width) + "}");
+    out += line("visible", c.visible ? "true" : "false");
+    out += in + "\"locked\": " + (c.locked ? "true" : "false") + "\n";
+    return out + "    }";
+}
+
+}  // namespace
+
+QByteArray formatNumber(double v)
+{
+    return QByteArray::number(model::canonical(v), 'g', QLocale::FloatingPointShortest);
+}
+
+QByteArray writeProject(const model::Project& project)
+{
+    QByteArray out = "{\n";
+    out += "  \"format\": \"curve-designer\",\n";
+    out += "  \"version\": " + QByteArray::number(supportedVersion) + ",\n";
+    out += "  \"units\": " + quoted(model::unitsName(project.units)) + ",\n";
+    if (!project.title.isEmpty())
+        out += "  \"title\": " + quoted(project.title) + ",\n";
+    out += "  \"curves\": [";
+    for (std::size_t i = 0; i < project.curves.size(); ++i)
+        out += (i == 0 ? "\n" : ",\n") + curve(project.curves[i]);
+    out += project.curves.empty() ? "]\n" : "\n  ]\n";
+    return out + "}\n";
+}
+
+}  // namespace curves::io

@@ -1,0 +1,202 @@
+// The command line, run as the real binary: --sample on every kind, open and closed, 2-D and 3-D,
+// prints exactly the engine's points; --export writes SVG; every bad project file and every bad
+// argument exits with code 2, one message on stderr naming the file and the field, nothing on
+// stdout, and no output file; no display is needed.
+
+#include "engine/piecewise_curve.h"
+#include "io/project_file.h"
+#include "io/project_writer.h"
+#include "support/bad_files.h"
+
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QXmlStreamReader>
+
+using namespace curves;
+using engine::CurveKind;
+using engine::Vec3;
+
+namespace {
+
+struct Run {
+    int exitCode = -1;
+    QByteArray out, err;
+};
+
+Run run(const QStringList& arguments, const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment())
+{
+    QProcess p;
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(CURVEDESIGNER_EXE), arguments);
+    if (!p.waitForFinished(60000))
+        return {};
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(), p.readAllStandardError()};
+}
+
+model::Project everyKind()
+{
+    model::Project p;
+    auto add = [&](CurveKind kind, bool closed, int dimension, int n) {
+        model::CurveData c;
+        c.name = QString::fromLatin1(engine::kindName(kind).data());
+        c.spec.kind = kind;
+        c.spec.closed = closed;
+        c.spec.dimension = dimension;
+        for (int i = 0; i < n; ++i)
+            c.spec.points.push_back(Vec3(i * 1.5 + 0.1 * (i % 3), std::sin(i * 0.9) * 4, dimension == 3 ? std::cos(i * 0.7) : 0));
+        if (kind == CurveKind::Hermite)
+            c.spec.tangents.assign(std::size_t(n), Vec3(1, 0.5, dimension == 3 ? 0.25 : 0));
+        c.spec.tension = kind == CurveKind::Cardinal ? 0.3 : 0;
+        c.spec.parameterization = kind == CurveKind::CatmullRom ? engine::Parameterization::Centripetal : engine::Parameterization::Chordal;
+        p.curves.push_back(c);
+    };
+    for (CurveKind kind : engine::allCurveKinds)
+        for (bool closed : {false, true}) {
+            if (closed && engine::isGraphKind(kind))
+                continue;
+            const int n = kind == CurveKind::Bezier ? (closed ? 9 : 10) : 7;
+            add(kind, closed, 2, n);
+            if (!engine::isGraphKind(kind))
+                add(kind, closed, 3, n);
+        }
+    return p;
+}
+
+}  // namespace
+
+class Cli final : public QObject {
+    Q_OBJECT
+
+private:
+    QTemporaryDir dir;
+
+private slots:
+    void helpAndVersionWork()
+    {
+        const Run help = run({QStringLiteral("--help")});
+        QCOMPARE(help.exitCode, 0);
+        QVERIFY(help.out.contains("--sample <N>"));
+        QVERIFY(help.out.contains("--export <OUT>"));
+        const Run version = run({QStringLiteral("--version")});
+        QCOMPARE(version.exitCode, 0);
+        QCOMPARE(version.out, QByteArray("curvedesigner " CURVES_VERSION "\n"));
+    }
+
+    void sampleOnEveryKindPrintsTheEnginesPoints()
+    {
+        const model::Project project = everyKind();
+        const QString path = dir.filePath(QStringLiteral("kinds.curves"));
+        QVERIFY(!io::saveProject(path, project));
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.remove(QStringLiteral("DISPLAY"));
+        env.remove(QStringLiteral("QT_QPA_PLATFORM"));  // headless without help
+        const Run r = run({QStringLiteral("--sample"), QStringLiteral("5"), path}, env);
+        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(r.err, QByteArray());
+        const QList<QByteArray> lines = r.out.split('\n');
+        QCOMPARE(lines.front(), QByteArray("curve,segment,t,x,y,z"));
+        int row = 1;
+        for (std::size_t c = 0; c < project.curves.size(); ++c) {
+            const auto curve = std::get<engine::PiecewiseCurve>(engine::PiecewiseCurve::build(project.curves[c].spec));
+            for (int s = 0; s < curve.segmentCount(); ++s)
+                for (int j = 0; j < 5; ++j) {
+                    const double t = j / 4.0;
+                    const Vec3 p = curve.point(s, t);
+                    const QByteArray expected = QByteArray::number(qulonglong(c)) + ',' + QByteArray::number(s) + ',' +
+                                                io::formatNumber(t) + ',' + io::formatNumber(p.x()) + ',' +
+                                                io::formatNumber(p.y()) + ',' + io::formatNumber(p.z());
+                    QCOMPARE(lines[row++], expected);
+                }
+        }
+        QCOMPARE(lines[row], QByteArray());  // the final newline, and nothing after it
+        QCOMPARE(row + 1, int(lines.size()));
+    }
+
+    void sampleOfAPlaneProjectHasNoZColumn()
+    {
+        const Run r = run({QStringLiteral("--sample"), QStringLiteral("2"),
+                           QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/chapter-cubic.curves")});
+        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(r.out, QByteArray("curve,segment,t,x,y\n0,0,0,-1,2\n0,0,1,0,0\n0,1,0,0,0\n0,1,1,1,-2\n0,2,0,1,-2\n0,2,1,2,0\n"));
+    }
+
+    void exportWritesAnSvgOfTheVisibleCurves()
+    {
+        const QString out = dir.filePath(QStringLiteral("leaf.svg"));
+        const Run r = run({QStringLiteral("--export"), out, QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/bezier-outline.curves")});
+        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(r.out, QByteArray());
+        QFile f(out);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QXmlStreamReader xml(&f);
+        int paths = 0;
+        while (!xml.atEnd())
+            if (xml.readNext() == QXmlStreamReader::StartElement && xml.name() == QLatin1String("path")) {
+                ++paths;
+                QVERIFY(xml.attributes().value(QLatin1String("d")).startsWith(QLatin1String("M ")));
+            }
+        QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+        QCOMPARE(paths, 2);
+    }
+
+    void everyBadFileExitsWithCodeTwoAndItsMessage()
+    {
+        const auto cases = curves::test::badFiles();
+        QVERIFY(cases.size() >= 25);
+        const QString out = dir.filePath(QStringLiteral("never.svg"));
+        for (const auto& [name, message] : cases) {
+            const QString path = curves::test::badFilePath(name);
+            const QByteArray expected = ("curvedesigner: " + path + ": " + message + "\n").toUtf8();
+            const Run sample = run({QStringLiteral("--sample"), QStringLiteral("4"), path});
+            QCOMPARE(sample.exitCode, 2);
+            QCOMPARE(sample.err, expected);
+            QCOMPARE(sample.out, QByteArray());
+            const Run exported = run({QStringLiteral("--export"), out, path});
+            QCOMPARE(exported.exitCode, 2);
+            QCOMPARE(exported.err, expected);
+            QVERIFY2(!QFile::exists(out), qPrintable(name));
+        }
+    }
+
+    void badArgumentsExitWithCodeTwo_data()
+    {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<QString>("message");
+        const QString good = QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/chapter-cubic.curves");
+        const QString missing = dir.filePath(QStringLiteral("missing.curves"));
+        QTest::newRow("N not a number") << QStringList{QStringLiteral("--sample"), QStringLiteral("x"), good}
+                                        << QStringLiteral("--sample: N must be a whole number from 2 to 1000000, got \"x\"");
+        QTest::newRow("N too small") << QStringList{QStringLiteral("--sample"), QStringLiteral("1"), good}
+                                     << QStringLiteral("--sample: N must be a whole number from 2 to 1000000, got \"1\"");
+        QTest::newRow("no file") << QStringList{QStringLiteral("--sample"), QStringLiteral("3")} << QStringLiteral("--sample needs a project file");
+        QTest::newRow("two files") << QStringList{QStringLiteral("--sample"), QStringLiteral("3"), good, good}
+                                   << QStringLiteral("expected one project file, got 2");
+        QTest::newRow("both actions") << QStringList{QStringLiteral("--sample"), QStringLiteral("3"), QStringLiteral("--export"), QStringLiteral("a.svg"), good}
+                                      << QStringLiteral("choose one of --sample and --export");
+        QTest::newRow("unknown option") << QStringList{QStringLiteral("--sample"), QStringLiteral("3"), QStringLiteral("--frobnicate"), good}
+                                        << QStringLiteral("Unknown option 'frobnicate'.");
+        QTest::newRow("missing file") << QStringList{QStringLiteral("--sample"), QStringLiteral("3"), missing}
+                                      << missing + QStringLiteral(": no such file");
+        QTest::newRow("unknown export format") << QStringList{QStringLiteral("--export"), dir.filePath(QStringLiteral("a.xyz")), good}
+                                               << dir.filePath(QStringLiteral("a.xyz")) + QStringLiteral(": cannot export to \"xyz\" files; supported: .svg");
+        const QString unwritable = dir.filePath(QStringLiteral("no/such/folder/a.svg"));
+        QTest::newRow("unwritable output") << QStringList{QStringLiteral("--export"), unwritable, good}
+                                           << unwritable + QStringLiteral(": cannot be written: ");
+    }
+
+    void badArgumentsExitWithCodeTwo()
+    {
+        QFETCH(QStringList, arguments);
+        QFETCH(QString, message);
+        const Run r = run(arguments);
+        QCOMPARE(r.exitCode, 2);
+        QCOMPARE(r.out, QByteArray());
+        QVERIFY2(r.err.startsWith(("curvedesigner: " + message).toUtf8()), r.err.constData());
+        QCOMPARE(r.err.count('\n'), 1);
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("a.xyz"))));
+    }
+};
+
+QTEST_GUILESS_MAIN(Cli)
+#include "tst_cli.moc"

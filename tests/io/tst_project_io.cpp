@@ -1,0 +1,206 @@
+// Project files: random documents (2-D and 3-D, every kind, awkward names) survive write -> read
+// and save -> load field by field and bit for bit; the writer's output is valid JSON; defaults
+// apply and unknown keys warn; the limits hold (size, coordinates, names, points); a save that
+// fails part-way keeps the old file; and every file of the bad corpus gives its exact message.
+
+#include "io/project_file.h"
+#include "io/project_writer.h"
+#include "support/bad_files.h"
+
+#include <QDir>
+#include <QJsonDocument>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <csignal>
+#include <random>
+#include <sys/resource.h>
+
+using namespace curves;
+using engine::CurveKind;
+using engine::Vec3;
+
+namespace {
+
+model::Project randomProject(std::mt19937_64& rng, int dimension)
+{
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::uniform_int_distribution<int> exponent(-12, 11);
+    auto coordinate = [&] { return u(rng) * std::pow(10.0, exponent(rng)); };
+    auto vec = [&] { return Vec3(coordinate(), coordinate(), dimension == 3 ? coordinate() : 0.0); };
+    model::Project p;
+    p.title = QStringLiteral("Random \"project\" ✓\nsecond line");
+    p.units = model::Units(rng() % 3);
+    const QString names[] = {QStringLiteral("Plain"), QStringLiteral("With \"quotes\" and \\ back\\slash"),
+                             QStringLiteral("Ünïcödé → ∂x/∂u"), QStringLiteral("tab\there"), QStringLiteral("")};
+    for (int i = 0; i < 12; ++i) {
+        model::CurveData c;
+        c.name = names[i % 5];
+        c.spec.kind = engine::allCurveKinds[i % 8];
+        c.spec.dimension = engine::isGraphKind(c.spec.kind) ? 2 : dimension;
+        const int dim = c.spec.dimension;
+        const int n = 1 + int(rng() % 9);
+        for (int k = 0; k < n; ++k) {
+            Vec3 v = vec();
+            if (dim == 2)
+                v.z() = 0;
+            c.spec.points.push_back(model::canonical(v));
+        }
+        if (c.spec.kind == CurveKind::Hermite)
+            for (int k = 0; k < n; ++k)
+                c.spec.tangents.push_back(model::canonical(dim == 2 ? Vec3(coordinate(), coordinate(), 0) : vec()));
+        c.spec.closed = !engine::isGraphKind(c.spec.kind) && rng() % 2;
+        c.spec.parameterization = engine::allParameterizations[rng() % 3];
+        c.spec.tension = model::canonical(u(rng));
+        if (c.spec.kind == CurveKind::Function) {
+            c.spec.start = {engine::EndCondition::Type::Clamped, Vec3::Zero(), coordinate()};
+            c.spec.end = {engine::EndCondition::Type::Natural, Vec3::Zero(), coordinate()};
+        } else {
+            Vec3 d = vec();
+            if (dim == 2)
+                d.z() = 0;
+            c.spec.start = {engine::EndCondition::Type::Clamped, model::canonical(d), 0.0};
+        }
+        c.style.color = QColor::fromRgb(int(rng() % 256), int(rng() % 256), int(rng() % 256));
+        c.style.width = 0.01 + std::abs(u(rng));
+        c.visible = rng() % 2;
+        c.locked = rng() % 2;
+        p.curves.push_back(c);
+    }
+    return p;
+}
+
+model::Project read(const QByteArray& json)
+{
+    auto r = io::readProject(json, QStringLiteral("test.curves"));
+    if (const auto* e = std::get_if<io::Error>(&r)) {
+        QTest::qFail(qPrintable(e->text()), __FILE__, __LINE__);
+        return {};
+    }
+    return std::get<io::LoadedProject>(std::move(r)).project;
+}
+
+}  // namespace
+
+class ProjectIo final : public QObject {
+    Q_OBJECT
+private slots:
+    void randomDocumentsRoundTripBitForBit()
+    {
+        std::mt19937_64 rng(7);
+        QTemporaryDir dir;
+        for (int round = 0; round < 20; ++round) {
+            const model::Project p = randomProject(rng, round % 2 ? 3 : 2);
+            const QByteArray json = io::writeProject(p);
+            QJsonParseError error;
+            QVERIFY(!QJsonDocument::fromJson(json, &error).isNull());
+            model::Project back = read(json);
+            for (std::size_t i = 0; i < p.curves.size(); ++i)
+                if (p.curves[i].name.isEmpty())  // an empty name is written and read back as empty
+                    QCOMPARE(back.curves[i].name, QString());
+            QVERIFY(back == p);
+            const QString path = dir.filePath(QStringLiteral("round.curves"));
+            QVERIFY(!io::saveProject(path, back));
+            const auto loaded = io::loadProject(path);
+            QVERIFY(std::holds_alternative<io::LoadedProject>(loaded));
+            QVERIFY(std::get<io::LoadedProject>(loaded).project == p);
+            QVERIFY(std::get<io::LoadedProject>(loaded).warnings.isEmpty());
+        }
+    }
+
+    void bundledExamplesLoadWithoutWarningsAndSolve()
+    {
+        const QDir examples(QStringLiteral(CURVES_SOURCE_DIR "/resources/examples"));
+        const QStringList files = examples.entryList({QStringLiteral("*.curves")});
+        QVERIFY(files.size() >= 8);
+        for (const QString& f : files) {
+            const auto loaded = io::loadProject(examples.filePath(f));
+            QVERIFY2(std::holds_alternative<io::LoadedProject>(loaded), qPrintable(f));
+            const auto& project = std::get<io::LoadedProject>(loaded);
+            QVERIFY2(project.warnings.isEmpty(), qPrintable(project.warnings.join(QLatin1Char('\n'))));
+            QVERIFY2(!io::firstUnsolvableCurve(project.project, f), qPrintable(f));
+        }
+    }
+
+    void defaultsApplyAndUnknownKeysWarn()
+    {
+        const QByteArray json = R"({"format": "curve-designer", "version": 1, "extra": 1,
+            "curves": [{"kind": "bezier", "points": [[0, 0], [1, 1], [2, 1], [3, 0]], "colour": "red"}]})";
+        auto r = io::readProject(json, QStringLiteral("shapes.curves"));
+        const auto& loaded = std::get<io::LoadedProject>(r);
+        QCOMPARE(loaded.warnings, (QStringList{QStringLiteral("shapes.curves: unknown key \"extra\" ignored"),
+                                               QStringLiteral("shapes.curves: curves[0]: unknown key \"colour\" ignored")}));
+        const model::CurveData& c = loaded.project.curves.front();
+        QCOMPARE(c.name, QStringLiteral("Curve 1"));
+        QCOMPARE(loaded.project.units, model::Units::Millimetres);
+        QCOMPARE(c.style, model::CurveStyle());
+        QVERIFY(c.visible && !c.locked && !c.spec.closed);
+        QCOMPARE(c.spec.parameterization, engine::Parameterization::Uniform);
+        QCOMPARE(c.spec.dimension, 2);
+    }
+
+    void limitsAreEnforcedWithClearMessages()
+    {
+        const QByteArray many = R"({"format": "curve-designer", "version": 1, "curves": [
+            {"kind": "natural", "points": [[0, 0], [1, 1], [2, 0]]}, {"kind": "natural", "points": [[0, 0], [1, 1]]}]})";
+        const auto r = io::readProject(many, QStringLiteral("big.curves"), 4);
+        QCOMPARE(std::get<io::Error>(r).text(), QStringLiteral("big.curves: curves[1].points: the project has more than 4 points in all, the most a file may hold"));
+        QVERIFY(std::holds_alternative<io::LoadedProject>(io::readProject(many, QStringLiteral("big.curves"), 5)));
+
+        QTemporaryDir dir;  // a sparse file just over the size limit is refused before it is read
+        const QString huge = dir.filePath(QStringLiteral("huge.curves"));
+        QFile f(huge);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        QVERIFY(f.resize(io::maxFileBytes + 1));
+        f.close();
+        QCOMPARE(std::get<io::Error>(io::loadProject(huge)).text(), huge + QStringLiteral(": is 256 MiB; project files may be at most 256 MiB"));
+        QCOMPARE(std::get<io::Error>(io::loadProject(dir.filePath(QStringLiteral("none.curves")))).message, QStringLiteral("no such file"));
+    }
+
+    void aFailedSaveKeepsTheOldFile()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("keep.curves"));
+        model::Project small;
+        small.title = QStringLiteral("old");
+        QVERIFY(!io::saveProject(path, small));
+        const QByteArray before = QFile(path).exists() ? [&] { QFile f(path); f.open(QIODevice::ReadOnly); return f.readAll(); }() : QByteArray();
+        std::mt19937_64 rng(3);
+        const model::Project big = randomProject(rng, 3);
+        // make writes beyond 1 KiB fail (EFBIG), as a full disk would; works for root too
+        struct rlimit old {};
+        getrlimit(RLIMIT_FSIZE, &old);
+        const auto previousHandler = std::signal(SIGXFSZ, SIG_IGN);
+        struct rlimit tight = old;
+        tight.rlim_cur = 1024;
+        QVERIFY(setrlimit(RLIMIT_FSIZE, &tight) == 0);
+        const auto error = io::saveProject(path, big);
+        setrlimit(RLIMIT_FSIZE, &old);
+        std::signal(SIGXFSZ, previousHandler);
+        QVERIFY(error);
+        QVERIFY2(error->text().startsWith(path + QStringLiteral(": cannot be written: ")), qPrintable(error->text()));
+        QFile after(path);
+        QVERIFY(after.open(QIODevice::ReadOnly));
+        QCOMPARE(after.readAll(), before);
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("keep.curves")});  // no temporary left
+    }
+
+    void everyBadFileGivesItsMessage()
+    {
+        const auto cases = curves::test::badFiles();
+        QVERIFY(cases.size() >= 25);
+        for (const auto& [name, message] : cases) {
+            const QString path = curves::test::badFilePath(name);
+            auto r = io::loadProject(path);
+            QString got;
+            if (const auto* e = std::get_if<io::Error>(&r))
+                got = e->text();
+            else if (auto problem = io::firstUnsolvableCurve(std::get<io::LoadedProject>(r).project, path))
+                got = problem->text();
+            QCOMPARE(got, path + QStringLiteral(": ") + message);
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(ProjectIo)
+#include "tst_project_io.moc"
