@@ -13,7 +13,7 @@ option(CURVES_BUILD_BENCH "Build the curvedesigner_bench benchmarks (needs Googl
 option(CURVES_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg Test)
 qt_standard_project_setup()   # AUTOMOC, AUTOUIC and GNUInstallDirs
 set(CMAKE_AUTORCC ON)
 

@@ -1,4 +1,5 @@
 add_subdirectory(engine)
 add_subdirectory(model)
 add_subdirectory(io)
+add_subdirectory(view)
 add_subdirectory(app)

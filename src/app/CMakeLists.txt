@@ -1,11 +1,28 @@
-# The application: a thin executable over the libraries. The command line lives in curves_cli so
-# tests can run it in-process as well as through the real binary.
+# The application: the command line (curves_cli), the window and its panels (curves_app), and a
+# thin executable. The libraries let tests run the command line in-process and drive the window.
 add_library(curves_cli STATIC cli.cpp)
 target_include_directories(curves_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(curves_cli PUBLIC curves::io PRIVATE curves_warnings)
 target_compile_definitions(curves_cli PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)
 
+add_library(curves_app STATIC
+    dialogs.cpp
+    main_window.cpp
+    main_window_files.cpp
+    main_window_menus.cpp
+    print_drawing.cpp
+    panels/curves_panel.cpp
+    panels/equations_panel.cpp
+    panels/points_panel.cpp
+    panels/properties_panel.cpp
+    ${PROJECT_SOURCE_DIR}/resources/curvedesigner.qrc
+)
+set_target_properties(curves_app PROPERTIES AUTOUIC_SEARCH_PATHS ${PROJECT_SOURCE_DIR}/ui)
+target_include_directories(curves_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(curves_app PUBLIC curves::view curves::io Qt6::Widgets Qt6::PrintSupport PRIVATE curves_warnings)
+target_compile_definitions(curves_app PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)
+
 qt_add_executable(curvedesigner main.cpp)
-target_link_libraries(curvedesigner PRIVATE curves_cli curves_warnings)
+target_link_libraries(curvedesigner PRIVATE curves_cli curves_app curves_warnings)
 target_compile_definitions(curvedesigner PRIVATE CURVES_VERSION="${PROJECT_VERSION}")
 install(TARGETS curvedesigner RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,11 +1,12 @@
 // curvedesigner: the designer window, or a headless command (--sample, --export, --help, --version).
 
 #include "app/cli.h"
+#include "app/main_window.h"
 
-#include <QCoreApplication>
+#include <QApplication>
 #include <QFile>
-
-#include <cstdio>
+#include <QFileInfo>
+#include <QIcon>
 
 int main(int argc, char* argv[])
 {
@@ -15,9 +16,21 @@ int main(int argc, char* argv[])
     QStringList arguments;
     for (int i = 0; i < argc; ++i)
         arguments << QString::fromLocal8Bit(argv[i]);
-    QCoreApplication app(argc, argv);
-    QFile out, err;
-    if (!out.open(stdout, QIODevice::WriteOnly) || !err.open(stderr, QIODevice::WriteOnly))
-        return curves::app::InvalidInput;
-    return curves::app::runCli(arguments, out, err);
+    if (curves::app::isHeadless(arguments)) {
+        QCoreApplication app(argc, argv);  // no display needed
+        QFile out, err;
+        if (!out.open(stdout, QIODevice::WriteOnly) || !err.open(stderr, QIODevice::WriteOnly))
+            return curves::app::InvalidInput;
+        return curves::app::runCli(arguments, out, err);
+    }
+    QApplication app(argc, argv);
+    QApplication::setApplicationDisplayName(QStringLiteral("Curve Designer"));
+    QGuiApplication::setDesktopFileName(QStringLiteral("curvedesigner"));
+    curves::app::MainWindow window;
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/curvedesigner.svg")));
+    window.show();
+    const QStringList files = arguments.mid(1);
+    if (!files.isEmpty() && !files.front().startsWith(QLatin1Char('-')))
+        window.openFile(files.front());
+    return QApplication::exec();
 }

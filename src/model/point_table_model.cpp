@@ -7,9 +7,15 @@ namespace curves::model {
 PointTableModel::PointTableModel(const Document& document, Editor& editor, QObject* parent)
     : QAbstractTableModel(parent), m_document(document), m_editor(editor)
 {
-    connect(&document, &Document::modelAboutToBeReset, this, [this] { beginResetModel(); });
-    connect(&document, &Document::modelReset, this, [this] {
+    // the curve shown after a reset is set by whoever follows the selection, possibly while the
+    // reset is still under way (then setCurve only records it)
+    connect(&document, &Document::modelAboutToBeReset, this, [this] {
+        m_resetting = true;
         m_curve = {};
+        beginResetModel();
+    });
+    connect(&document, &Document::modelReset, this, [this] {
+        m_resetting = false;
         endResetModel();
     });
     connect(&document, &Document::pointsChanged, this, [this](CurveId id, int first, int last) {
@@ -46,6 +52,10 @@ void PointTableModel::setCurve(CurveId id)
 {
     if (id == m_curve)
         return;
+    if (m_resetting) {
+        m_curve = id;
+        return;
+    }
     beginResetModel();
     m_curve = id;
     endResetModel();

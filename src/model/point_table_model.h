@@ -37,6 +37,7 @@ private:
     const Document& m_document;
     Editor& m_editor;
     CurveId m_curve;
+    bool m_resetting = false;
 };
 
 }  // namespace curves::model

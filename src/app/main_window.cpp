@@ -1,0 +1,201 @@
+#include "app/main_window.h"
+
+#include "app/panels/curves_panel.h"
+#include "app/panels/equations_panel.h"
+#include "app/panels/points_panel.h"
+#include "app/panels/properties_panel.h"
+#include "ui_main_window.h"
+#include "view/curve_scene.h"
+#include "view/curve_view.h"
+
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMimeData>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTimer>
+#include <QUndoView>
+
+// Resources live in the static library: register them (a macro that must stand outside namespaces).
+static void initResources()
+{
+    Q_INIT_RESOURCE(curvedesigner);
+}
+
+namespace curves::app {
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), m_ui(std::make_unique<Ui::MainWindow>()),
+      m_selection(std::make_unique<model::Selection>(m_document))
+{
+    initResources();
+    m_ui->setupUi(this);
+    m_scene = new view::CurveScene(m_document, m_editor, *m_selection, this);
+    m_view = new view::CurveView(m_scene, this);
+    m_view->setObjectName(QStringLiteral("canvas"));
+    setCentralWidget(m_view);
+    delete m_ui->centralwidget;
+    m_ui->centralwidget = nullptr;
+    buildDocks();
+    buildStatusBar();
+    connectActions();
+    buildCurveMenus();
+    buildExamplesMenu();
+    readSettings();
+    rebuildRecentMenu();
+    connect(&m_document.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+    connect(&m_document, &model::Document::modelReset, this, &MainWindow::updateTitle);
+    connect(&m_document, &model::Document::documentPropertiesChanged, this, [this] {
+        m_view->setUnits(m_document.project().units);
+        updateStatus();
+    });
+    auto statusLater = [this](model::CurveId id) {
+        if (id == m_selection->currentCurve())
+            updateStatus();
+    };
+    connect(&m_document, &model::Document::geometryChanged, this, statusLater);
+    connect(&m_document, &model::Document::curveChanged, this, statusLater);
+    connect(m_selection.get(), &model::Selection::currentCurveChanged, this, [this] {
+        updateStatus();
+        updateActions();
+    });
+    connect(m_selection.get(), &model::Selection::pointsSelectionChanged, this, &MainWindow::updateActions);
+    connect(&m_document, &model::Document::curveChanged, this, &MainWindow::updateActions);
+    connect(&m_document, &model::Document::curveInserted, this, &MainWindow::updateActions);
+    connect(&m_document, &model::Document::curveRemoved, this, &MainWindow::updateActions);
+    connect(m_scene, &view::CurveScene::cursorMoved, this, [this](const QPointF& p) {
+        const QString unit = model::unitsName(m_document.project().units);
+        m_position->setText(tr("x %1  y %2 %3").arg(p.x(), 0, 'f', 3).arg(p.y(), 0, 'f', 3).arg(unit));
+    });
+    connect(m_view, &view::CurveView::zoomChanged, this, [this](double percent) {
+        m_zoom->setText(tr("Zoom %1%").arg(percent, 0, 'g', 4));
+    });
+    connect(m_scene, &view::CurveScene::contextMenuWanted, this, &MainWindow::showContextMenu);
+    newDocument();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildDocks()
+{
+    auto dock = [this](const QString& title, const QString& name, QWidget* content, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        d->setWidget(content);
+        addDockWidget(area, d);
+        m_ui->menuPanels->addAction(d->toggleViewAction());
+        return d;
+    };
+    m_curves = new CurvesPanel(m_document, m_editor, *m_selection, this);
+    m_properties = new PropertiesPanel(m_document, m_editor, *m_selection, this);
+    m_points = new PointsPanel(m_document, m_editor, *m_selection, this);
+    m_history = new QUndoView(&m_document.undoStack(), this);
+    m_history->setEmptyLabel(tr("<opened document>"));
+    m_equations = new EquationsPanel(m_document, *m_selection, this);
+    QDockWidget* curves = dock(tr("Curves"), QStringLiteral("curvesDock"), m_curves, Qt::LeftDockWidgetArea);
+    QDockWidget* properties = dock(tr("Properties"), QStringLiteral("propertiesDock"), m_properties, Qt::LeftDockWidgetArea);
+    QDockWidget* points = dock(tr("Points"), QStringLiteral("pointsDock"), m_points, Qt::RightDockWidgetArea);
+    QDockWidget* history = dock(tr("History"), QStringLiteral("historyDock"), m_history, Qt::RightDockWidgetArea);
+    QDockWidget* equations = dock(tr("Equations"), QStringLiteral("equationsDock"), m_equations, Qt::BottomDockWidgetArea);
+    splitDockWidget(curves, properties, Qt::Vertical);
+    tabifyDockWidget(points, history);
+    points->raise();
+    // the first layout, once the window has its size (a saved layout replaces it)
+    QTimer::singleShot(0, this, [this, curves, properties, points, equations] {
+        if (m_layoutRestored)
+            return;
+        resizeDocks({curves, points}, {300, 240}, Qt::Horizontal);
+        resizeDocks({curves, properties}, {130, 420}, Qt::Vertical);
+        resizeDocks({equations}, {190}, Qt::Vertical);
+    });
+    m_ui->menuPanels->addAction(m_ui->mainToolBar->toggleViewAction());
+}
+
+void MainWindow::buildStatusBar()
+{
+    m_position = new QLabel(this);
+    m_zoom = new QLabel(this);
+    m_diagnostics = new QLabel(this);
+    m_diagnostics->setObjectName(QStringLiteral("statusDiagnostics"));
+    m_diagnostics->setStyleSheet(QStringLiteral("color: #c62828;"));
+    statusBar()->addWidget(m_diagnostics, 1);
+    statusBar()->addPermanentWidget(m_position);
+    statusBar()->addPermanentWidget(m_zoom);
+}
+
+void MainWindow::updateTitle()
+{
+    const QString name = m_path.isEmpty() ? (m_untitledName.isEmpty() ? tr("Untitled") : m_untitledName)
+                                          : QFileInfo(m_path).fileName();
+    setWindowTitle(tr("%1[*] — Curve Designer").arg(name));
+    setWindowModified(!m_document.undoStack().isClean());
+}
+
+void MainWindow::updateStatus()
+{
+    const model::CurveData* c = m_document.curve(m_selection->currentCurve());
+    const engine::SpecError* problem = c ? m_document.problem(c->id) : nullptr;
+    m_diagnostics->setText(problem ? tr("%1 cannot be drawn: %2").arg(c->name, QString::fromStdString(problem->describe()))
+                                   : QString());
+}
+
+void MainWindow::readSettings()
+{
+    QSettings settings;
+    if (!restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray()))
+        resize(1400, 900);
+    m_layoutRestored = restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    m_ui->actionGrid->setChecked(settings.value(QStringLiteral("view/grid"), true).toBool());
+    m_ui->actionSnapToGrid->setChecked(settings.value(QStringLiteral("view/snap"), false).toBool());
+    m_ui->actionControlPolygon->setChecked(settings.value(QStringLiteral("view/polygon"), false).toBool());
+    m_ui->actionCurvatureComb->setChecked(settings.value(QStringLiteral("view/comb"), false).toBool());
+    m_view->setShowGrid(m_ui->actionGrid->isChecked());
+    m_scene->setSnapToGrid(m_ui->actionSnapToGrid->isChecked());
+    m_scene->setShowControlPolygon(m_ui->actionControlPolygon->isChecked());
+    m_scene->setShowComb(m_ui->actionCurvatureComb->isChecked());
+}
+
+void MainWindow::writeSettings() const
+{
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), saveState());
+    settings.setValue(QStringLiteral("view/grid"), m_ui->actionGrid->isChecked());
+    settings.setValue(QStringLiteral("view/snap"), m_ui->actionSnapToGrid->isChecked());
+    settings.setValue(QStringLiteral("view/polygon"), m_ui->actionControlPolygon->isChecked());
+    settings.setValue(QStringLiteral("view/comb"), m_ui->actionCurvatureComb->isChecked());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    writeSettings();
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+    for (const QUrl& url : event->mimeData()->urls())
+        if (url.isLocalFile() && url.toLocalFile().endsWith(QLatin1String(".curves"), Qt::CaseInsensitive)) {
+            event->acceptProposedAction();
+            return;
+        }
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    for (const QUrl& url : event->mimeData()->urls())
+        if (url.isLocalFile() && url.toLocalFile().endsWith(QLatin1String(".curves"), Qt::CaseInsensitive)) {
+            event->acceptProposedAction();
+            if (maybeSave())
+                openFile(url.toLocalFile());
+            return;
+        }
+}
+
+}  // namespace curves::app

@@ -1,0 +1,116 @@
+#pragma once
+// The designer window: the canvas in the middle, the Curves, Properties, Points, History and
+// Equations docks around it, driven entirely by the Document and its undo stack. This class wires
+// them together and owns the file workflow (main_window_files.cpp) and the menus
+// (main_window_menus.cpp); the canvas and the panels do their own work.
+
+#include "model/document.h"
+#include "model/editor.h"
+#include "model/selection.h"
+
+#include <QMainWindow>
+
+#include <memory>
+
+class QLabel;
+class QUndoView;
+
+namespace Ui {
+class MainWindow;
+}
+
+namespace curves::view {
+class CurveScene;
+class CurveView;
+}  // namespace curves::view
+
+namespace curves::app {
+
+class CurvesPanel;
+class EquationsPanel;
+class PointsPanel;
+class PropertiesPanel;
+
+class MainWindow final : public QMainWindow {
+    Q_OBJECT
+    Q_DISABLE_COPY_MOVE(MainWindow)
+
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    // Opens a project; on failure shows why and keeps the current document. False if refused.
+    bool openFile(const QString& path);
+    bool openExample(const QString& resourcePath);
+    bool saveTo(const QString& path);
+    [[nodiscard]] QString filePath() const noexcept { return m_path; }
+
+    // For tests and the panels: the parts of the window.
+    [[nodiscard]] model::Document& document() noexcept { return m_document; }
+    [[nodiscard]] model::Editor& editor() noexcept { return m_editor; }
+    [[nodiscard]] model::Selection& selection() noexcept { return *m_selection; }
+    [[nodiscard]] view::CurveView* canvas() const noexcept { return m_view; }
+    [[nodiscard]] view::CurveScene* scene() const noexcept { return m_scene; }
+    [[nodiscard]] PropertiesPanel* propertiesPanel() const noexcept { return m_properties; }
+    [[nodiscard]] PointsPanel* pointsPanel() const noexcept { return m_points; }
+    [[nodiscard]] EquationsPanel* equationsPanel() const noexcept { return m_equations; }
+    [[nodiscard]] CurvesPanel* curvesPanel() const noexcept { return m_curves; }
+    [[nodiscard]] Ui::MainWindow& ui() noexcept { return *m_ui; }
+
+    // Save / Discard / Cancel when there are unsaved changes; true if it is fine to go on.
+    bool maybeSave();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    // main_window.cpp
+    void buildDocks();
+    void buildStatusBar();
+    void updateTitle();
+    void updateStatus();
+    void readSettings();
+    void writeSettings() const;
+    // main_window_menus.cpp
+    void connectActions();
+    void buildCurveMenus();
+    void updateActions();
+    void showContextMenu(const QPoint& screenPos, model::CurveId curve, int point, int segment, double t);
+    void copyCurrentCurve();
+    void pasteCurves();
+    void deleteSelection();
+    // main_window_files.cpp
+    void newDocument();
+    void openDialog();
+    bool save();
+    bool saveAsDialog();
+    void exportDialog();
+    void printPreview();
+    void print();
+    void addRecentFile(const QString& path);
+    void rebuildRecentMenu();
+    void buildExamplesMenu();
+    void adopt(model::Project project, const QString& path, const QStringList& warnings);
+
+    std::unique_ptr<Ui::MainWindow> m_ui;
+    model::Document m_document;
+    model::Editor m_editor{m_document};
+    std::unique_ptr<model::Selection> m_selection;
+    view::CurveScene* m_scene = nullptr;
+    view::CurveView* m_view = nullptr;
+    CurvesPanel* m_curves = nullptr;
+    PropertiesPanel* m_properties = nullptr;
+    PointsPanel* m_points = nullptr;
+    EquationsPanel* m_equations = nullptr;
+    QUndoView* m_history = nullptr;
+    QLabel* m_position = nullptr;
+    QLabel* m_zoom = nullptr;
+    QLabel* m_diagnostics = nullptr;
+    QString m_path;          // empty: not saved yet
+    QString m_untitledName;  // shown when there is no path (an example's title)
+    bool m_layoutRestored = false;
+};
+
+}  // namespace curves::app

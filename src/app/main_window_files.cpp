@@ -1,0 +1,238 @@
+// MainWindow: the file workflow (new, open, save, recent files, examples, export, print).
+
+#include "app/main_window.h"
+
+#include "app/print_drawing.h"
+#include "io/project_file.h"
+#include "io/svg_writer.h"
+#include "ui_main_window.h"
+#include "view/curve_view.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QPrintDialog>
+#include <QPrintPreviewDialog>
+#include <QPrinter>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTimer>
+
+namespace curves::app {
+
+namespace {
+constexpr int maxRecentFiles = 10;
+const QString projectFilter = QCoreApplication::translate("MainWindow", "Curve Designer projects (*.curves)");
+}  // namespace
+
+void MainWindow::adopt(model::Project project, const QString& path, const QStringList& warnings)
+{
+    m_document.reset(std::move(project));
+    m_path = path;
+    m_view->setUnits(m_document.project().units);
+    updateTitle();
+    updateStatus();
+    updateActions();
+    // fit once the window has its size
+    QTimer::singleShot(0, m_view, &view::CurveView::zoomToFit);
+    if (!warnings.isEmpty())
+        statusBar()->showMessage(warnings.join(QStringLiteral("; ")), 8000);
+}
+
+void MainWindow::newDocument()
+{
+    QSettings settings;
+    model::Project p;
+    p.units = model::unitsFromName(settings.value(QStringLiteral("new/units"), QStringLiteral("mm")).toString())
+                  .value_or(model::Units::Millimetres);
+    m_untitledName.clear();
+    adopt(std::move(p), QString(), {});
+}
+
+bool MainWindow::openFile(const QString& path)
+{
+    auto loaded = io::loadProject(path);
+    if (const auto* e = std::get_if<io::Error>(&loaded)) {
+        QMessageBox box(QMessageBox::Warning, tr("Cannot open %1").arg(QFileInfo(path).fileName()), e->text(),
+                        QMessageBox::Ok, this);
+        box.setObjectName(QStringLiteral("openErrorBox"));
+        box.exec();
+        return false;
+    }
+    auto& project = std::get<io::LoadedProject>(loaded);
+    m_untitledName.clear();
+    adopt(std::move(project.project), QFileInfo(path).absoluteFilePath(), project.warnings);
+    addRecentFile(QFileInfo(path).absoluteFilePath());
+    return true;
+}
+
+bool MainWindow::openExample(const QString& resourcePath)
+{
+    QFile file(resourcePath);
+    if (!file.open(QIODevice::ReadOnly))
+        return false;
+    auto loaded = io::readProject(file.readAll(), QFileInfo(resourcePath).fileName());
+    if (!std::holds_alternative<io::LoadedProject>(loaded))
+        return false;
+    auto& project = std::get<io::LoadedProject>(loaded);
+    m_untitledName = QFileInfo(resourcePath).fileName();  // an example is saved with Save As
+    adopt(std::move(project.project), QString(), project.warnings);
+    return true;
+}
+
+void MainWindow::openDialog()
+{
+    if (!maybeSave())
+        return;
+    QSettings settings;
+    const QString dir = settings.value(QStringLiteral("files/lastDirectory"), QDir::homePath()).toString();
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open Project"), dir, projectFilter);
+    if (path.isEmpty())
+        return;
+    settings.setValue(QStringLiteral("files/lastDirectory"), QFileInfo(path).absolutePath());
+    openFile(path);
+}
+
+bool MainWindow::saveTo(const QString& path)
+{
+    if (auto e = io::saveProject(path, m_document.project())) {
+        QMessageBox::warning(this, tr("Cannot save"), e->text());
+        return false;
+    }
+    m_path = QFileInfo(path).absoluteFilePath();
+    m_untitledName.clear();
+    m_document.undoStack().setClean();  // also ends merging: the next drag is a new step
+    updateTitle();
+    addRecentFile(m_path);
+    statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 4000);
+    return true;
+}
+
+bool MainWindow::save()
+{
+    return m_path.isEmpty() ? saveAsDialog() : saveTo(m_path);
+}
+
+bool MainWindow::saveAsDialog()
+{
+    QSettings settings;
+    const QString dir = settings.value(QStringLiteral("files/lastDirectory"), QDir::homePath()).toString();
+    const QString suggested = m_path.isEmpty() ? QDir(dir).filePath(m_untitledName.isEmpty() ? tr("untitled.curves") : m_untitledName) : m_path;
+    QString path = QFileDialog::getSaveFileName(this, tr("Save Project As"), suggested, projectFilter);
+    if (path.isEmpty())
+        return false;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".curves");
+    settings.setValue(QStringLiteral("files/lastDirectory"), QFileInfo(path).absolutePath());
+    return saveTo(path);
+}
+
+bool MainWindow::maybeSave()
+{
+    if (m_document.undoStack().isClean())
+        return true;
+    QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
+                    tr("The drawing has changes that are not saved. Save them?"),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+    box.setObjectName(QStringLiteral("saveChangesBox"));
+    box.setDefaultButton(QMessageBox::Save);
+    switch (box.exec()) {
+    case QMessageBox::Save: return save();
+    case QMessageBox::Discard: return true;
+    default: return false;
+    }
+}
+
+void MainWindow::exportDialog()
+{
+    QSettings settings;
+    const QString base = m_path.isEmpty() ? QDir(settings.value(QStringLiteral("files/lastDirectory"), QDir::homePath()).toString()).filePath(tr("drawing"))
+                                          : QFileInfo(m_path).absolutePath() + QLatin1Char('/') + QFileInfo(m_path).completeBaseName();
+    QString path = QFileDialog::getSaveFileName(this, tr("Export Drawing"), base + QStringLiteral(".svg"), tr("SVG drawings (*.svg)"));
+    if (path.isEmpty())
+        return;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QStringLiteral(".svg");
+    if (auto e = io::writeFileAtomically(path, io::svgDocument(m_document.project())))
+        QMessageBox::warning(this, tr("Cannot export"), e->text());
+    else
+        statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(path).fileName()), 4000);
+}
+
+void MainWindow::printPreview()
+{
+    QPrinter printer(QPrinter::HighResolution);
+    QPrintPreviewDialog preview(&printer, this);
+    connect(&preview, &QPrintPreviewDialog::paintRequested, this,
+            [this](QPrinter* p) { printDrawing(*p, m_document.project(), QFileInfo(m_path).fileName()); });
+    preview.exec();
+}
+
+void MainWindow::print()
+{
+    QPrinter printer(QPrinter::HighResolution);
+    QPrintDialog dialog(&printer, this);
+    if (dialog.exec() == QDialog::Accepted)
+        printDrawing(printer, m_document.project(), QFileInfo(m_path).fileName());
+}
+
+void MainWindow::addRecentFile(const QString& path)
+{
+    QSettings settings;
+    QStringList files = settings.value(QStringLiteral("files/recent")).toStringList();
+    files.removeAll(path);
+    files.prepend(path);
+    while (files.size() > maxRecentFiles)
+        files.removeLast();
+    settings.setValue(QStringLiteral("files/recent"), files);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+    QMenu* menu = m_ui->menuOpenRecent;
+    menu->clear();
+    const QStringList files = QSettings().value(QStringLiteral("files/recent")).toStringList();
+    for (int i = 0; i < files.size(); ++i) {
+        const QString path = files[i];
+        QAction* a = menu->addAction(QStringLiteral("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName()));
+        a->setStatusTip(path);
+        connect(a, &QAction::triggered, this, [this, path] {
+            if (maybeSave())
+                openFile(path);
+        });
+    }
+    if (!files.isEmpty()) {
+        menu->addSeparator();
+        menu->addAction(tr("Clear Recent Files"), this, [this] {
+            QSettings().remove(QStringLiteral("files/recent"));
+            rebuildRecentMenu();
+        });
+    }
+    menu->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::buildExamplesMenu()
+{
+    const QDir examples(QStringLiteral(":/examples"));
+    for (const QString& name : examples.entryList({QStringLiteral("*.curves")}, QDir::Files, QDir::Name)) {
+        const QString path = examples.filePath(name);
+        QFile f(path);
+        QString title = name;
+        if (f.open(QIODevice::ReadOnly))
+            if (auto loaded = io::readProject(f.readAll(), name); std::holds_alternative<io::LoadedProject>(loaded))
+                if (const QString t = std::get<io::LoadedProject>(loaded).project.title; !t.isEmpty())
+                    title = t;
+        QAction* a = m_ui->menuExamples->addAction(title);
+        a->setStatusTip(tr("Open the example %1").arg(name));
+        a->setData(path);
+        connect(a, &QAction::triggered, this, [this, path] {
+            if (maybeSave())
+                openExample(path);
+        });
+    }
+}
+
+}  // namespace curves::app

@@ -1,0 +1,219 @@
+// MainWindow: actions, the Curve menus, the canvas context menu, the clipboard and small dialogs.
+
+#include "app/main_window.h"
+
+#include "app/dialogs.h"
+#include "io/project_reader.h"
+#include "io/project_writer.h"
+#include "model/kind_names.h"
+#include "ui_main_window.h"
+#include "view/curve_scene.h"
+#include "view/curve_view.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QClipboard>
+#include <QMenu>
+#include <QMimeData>
+
+namespace curves::app {
+
+namespace {
+const QString mimeType = QStringLiteral("application/x-curve-designer");
+}  // namespace
+
+void MainWindow::connectActions()
+{
+    Ui::MainWindow& ui = *m_ui;
+    ui.actionNew->setShortcuts(QKeySequence::New);
+    ui.actionOpen->setShortcuts(QKeySequence::Open);
+    ui.actionSave->setShortcuts(QKeySequence::Save);
+    ui.actionSaveAs->setShortcuts(QKeySequence::SaveAs);
+    ui.actionPrint->setShortcuts(QKeySequence::Print);
+    ui.actionClose->setShortcuts(QKeySequence::Close);
+    ui.actionQuit->setShortcuts(QKeySequence::Quit);
+    ui.actionCut->setShortcuts(QKeySequence::Cut);
+    ui.actionCopy->setShortcuts(QKeySequence::Copy);
+    ui.actionPaste->setShortcuts(QKeySequence::Paste);
+    ui.actionDelete->setShortcuts({QKeySequence(QKeySequence::Delete), QKeySequence(Qt::Key_Backspace)});
+    ui.actionSelectAll->setShortcuts(QKeySequence::SelectAll);
+    ui.actionZoomIn->setShortcuts({QKeySequence(QKeySequence::ZoomIn), QKeySequence(Qt::CTRL | Qt::Key_Equal)});
+    ui.actionZoomOut->setShortcuts(QKeySequence::ZoomOut);
+    ui.actionPreferences->setShortcuts(QKeySequence::Preferences);
+
+    QAction* undo = m_document.undoStack().createUndoAction(this, tr("&Undo"));
+    undo->setShortcuts(QKeySequence::Undo);
+    undo->setIcon(QIcon(QStringLiteral(":/icons/edit-undo.svg")));
+    undo->setObjectName(QStringLiteral("actionUndo"));
+    QAction* redo = m_document.undoStack().createRedoAction(this, tr("&Redo"));
+    redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    redo->setIcon(QIcon(QStringLiteral(":/icons/edit-redo.svg")));
+    redo->setObjectName(QStringLiteral("actionRedo"));
+    ui.menuEdit->insertActions(ui.menuEdit->actions().value(0), {undo, redo});
+    QAction* beforeTools = ui.mainToolBar->actions().value(4);  // after New, Open, Save and a separator
+    ui.mainToolBar->insertActions(beforeTools, {undo, redo});
+    ui.mainToolBar->insertSeparator(beforeTools);
+
+    connect(ui.actionNew, &QAction::triggered, this, [this] {
+        if (maybeSave())
+            newDocument();
+    });
+    connect(ui.actionOpen, &QAction::triggered, this, &MainWindow::openDialog);
+    connect(ui.actionSave, &QAction::triggered, this, &MainWindow::save);
+    connect(ui.actionSaveAs, &QAction::triggered, this, &MainWindow::saveAsDialog);
+    connect(ui.actionExport, &QAction::triggered, this, &MainWindow::exportDialog);
+    connect(ui.actionPrintPreview, &QAction::triggered, this, &MainWindow::printPreview);
+    connect(ui.actionPrint, &QAction::triggered, this, &MainWindow::print);
+    connect(ui.actionClose, &QAction::triggered, this, [this] {
+        if (maybeSave())
+            newDocument();
+    });
+    connect(ui.actionQuit, &QAction::triggered, this, &QWidget::close);
+    connect(ui.actionCut, &QAction::triggered, this, [this] {
+        copyCurrentCurve();
+        m_editor.removeCurves({m_selection->currentCurve()});
+    });
+    connect(ui.actionCopy, &QAction::triggered, this, &MainWindow::copyCurrentCurve);
+    connect(ui.actionPaste, &QAction::triggered, this, &MainWindow::pasteCurves);
+    connect(ui.actionDelete, &QAction::triggered, this, &MainWindow::deleteSelection);
+    connect(ui.actionSelectAll, &QAction::triggered, m_selection.get(), &model::Selection::selectAllPoints);
+    connect(ui.actionPreferences, &QAction::triggered, this, [this] { showPreferences(this); });
+    connect(ui.actionZoomIn, &QAction::triggered, m_view, &view::CurveView::zoomIn);
+    connect(ui.actionZoomOut, &QAction::triggered, m_view, &view::CurveView::zoomOut);
+    connect(ui.actionZoomToFit, &QAction::triggered, m_view, &view::CurveView::zoomToFit);
+    connect(ui.actionActualSize, &QAction::triggered, m_view, &view::CurveView::actualSize);
+    connect(ui.actionGrid, &QAction::toggled, m_view, &view::CurveView::setShowGrid);
+    connect(ui.actionSnapToGrid, &QAction::toggled, m_scene, &view::CurveScene::setSnapToGrid);
+    connect(ui.actionControlPolygon, &QAction::toggled, m_scene, &view::CurveScene::setShowControlPolygon);
+    connect(ui.actionCurvatureComb, &QAction::toggled, m_scene, &view::CurveScene::setShowComb);
+    auto* tools = new QActionGroup(this);
+    tools->addAction(ui.actionSelectTool);
+    tools->addAction(ui.actionAddTool);
+    ui.actionSelectTool->setChecked(true);
+    connect(ui.actionSelectTool, &QAction::triggered, this, [this] { m_scene->setTool(view::CurveScene::Tool::Select); });
+    connect(ui.actionAddTool, &QAction::triggered, this, [this] { m_scene->setTool(view::CurveScene::Tool::Add); });
+    connect(ui.actionClosed, &QAction::triggered, this, [this](bool on) { m_editor.setClosed(m_selection->currentCurve(), on); });
+    connect(ui.actionConvertToBezier, &QAction::triggered, this,
+            [this] { m_editor.convertKind(m_selection->currentCurve(), engine::CurveKind::Bezier); });
+    connect(ui.actionReverse, &QAction::triggered, this, [this] { m_editor.reverse(m_selection->currentCurve()); });
+    connect(ui.actionDeleteCurve, &QAction::triggered, this, [this] { m_editor.removeCurves({m_selection->currentCurve()}); });
+    connect(ui.actionAbout, &QAction::triggered, this, [this] { showAbout(this); });
+    connect(ui.actionShortcuts, &QAction::triggered, this, [this] { showShortcuts(this); });
+    connect(ui.actionFileFormat, &QAction::triggered, this, [this] { showFileFormat(this); });
+}
+
+void MainWindow::buildCurveMenus()
+{
+    auto* kinds = new QActionGroup(this);
+    for (engine::CurveKind kind : engine::allCurveKinds) {
+        const QString name = model::kindDisplayName(kind);
+        QAction* create = m_ui->menuNewCurve->addAction(name);
+        create->setObjectName(QStringLiteral("actionNew_%1").arg(QString::fromLatin1(engine::kindName(kind).data())));
+        create->setStatusTip(tr("Start a new %1 curve: click on the canvas to place its points").arg(name));
+        connect(create, &QAction::triggered, this, [this, kind] {
+            m_scene->setNewCurveKind(kind);
+            m_selection->setCurrentCurve(m_editor.addCurve(kind));
+            m_ui->actionAddTool->setChecked(true);
+            m_scene->setTool(view::CurveScene::Tool::Add);
+        });
+        QAction* convert = m_ui->menuKind->addAction(name);
+        convert->setCheckable(true);
+        convert->setData(int(kind));
+        kinds->addAction(convert);
+        convert->setStatusTip(tr("Convert the current curve to a %1 curve").arg(name));
+        connect(convert, &QAction::triggered, this, [this, kind] { m_editor.convertKind(m_selection->currentCurve(), kind); });
+    }
+}
+
+void MainWindow::updateActions()
+{
+    const model::CurveData* c = m_document.curve(m_selection->currentCurve());
+    const bool editable = c && !c->locked;
+    m_ui->actionClosed->setEnabled(editable && !engine::isGraphKind(c->spec.kind));
+    m_ui->actionClosed->setChecked(c && c->spec.closed);
+    m_ui->actionConvertToBezier->setEnabled(editable && c->spec.kind != engine::CurveKind::Bezier);
+    m_ui->actionReverse->setEnabled(editable && !engine::isGraphKind(c->spec.kind));
+    m_ui->actionDeleteCurve->setEnabled(c != nullptr);
+    m_ui->actionCut->setEnabled(c != nullptr);
+    m_ui->actionCopy->setEnabled(c != nullptr);
+    m_ui->menuKind->setEnabled(editable);
+    for (QAction* a : m_ui->menuKind->actions())
+        a->setChecked(c && a->data().toInt() == int(c->spec.kind));
+    m_ui->actionSelectAll->setEnabled(c != nullptr);
+    m_ui->actionDelete->setEnabled(c != nullptr);
+}
+
+void MainWindow::deleteSelection()
+{
+    if (!m_selection->points().empty())
+        m_scene->deleteSelectedPoints();
+    else
+        m_editor.removeCurves({m_selection->currentCurve()});
+}
+
+void MainWindow::copyCurrentCurve()
+{
+    const model::CurveData* c = m_document.curve(m_selection->currentCurve());
+    if (!c)
+        return;
+    model::Project clip;
+    clip.units = m_document.project().units;
+    clip.curves.push_back(*c);
+    auto* mime = new QMimeData;
+    const QByteArray json = io::writeProject(clip);
+    mime->setData(mimeType, json);
+    mime->setText(QString::fromUtf8(json));
+    QApplication::clipboard()->setMimeData(mime);
+}
+
+void MainWindow::pasteCurves()
+{
+    const QMimeData* mime = QApplication::clipboard()->mimeData();
+    if (!mime)
+        return;
+    const QByteArray json = mime->hasFormat(mimeType) ? mime->data(mimeType) : mime->text().toUtf8();
+    auto loaded = io::readProject(json, tr("the clipboard"));
+    if (!std::holds_alternative<io::LoadedProject>(loaded))
+        return;
+    model::CurveId last;
+    for (model::CurveData c : std::get<io::LoadedProject>(loaded).project.curves) {
+        c.id = {};
+        c.name = m_editor.nextCurveName();
+        last = m_editor.addCurve(std::move(c));
+    }
+    if (last.isValid())
+        m_selection->setCurrentCurve(last);
+}
+
+void MainWindow::showContextMenu(const QPoint& screenPos, model::CurveId curve, int point, int segment, double t)
+{
+    QMenu menu(this);
+    const model::CurveData* c = m_document.curve(curve);
+    if (c && point >= 0) {
+        menu.addAction(m_ui->actionDelete);
+        menu.addAction(m_ui->actionSelectAll);
+    } else if (c) {
+        QAction* insert = menu.addAction(tr("Insert Point Here"), this, [this, curve, segment, t] {
+            if (auto index = m_editor.insertPointOnCurve(curve, segment, t))
+                m_selection->selectPoints({*index});
+        });
+        insert->setEnabled(!c->locked && segment >= 0);
+        menu.addMenu(m_ui->menuKind);
+        menu.addAction(m_ui->actionClosed);
+        menu.addAction(m_ui->actionConvertToBezier);
+        menu.addAction(m_ui->actionReverse);
+        menu.addSeparator();
+        menu.addAction(c->visible ? tr("Hide") : tr("Show"), this, [this, curve, c] { m_editor.setVisible(curve, !c->visible); });
+        menu.addAction(c->locked ? tr("Unlock") : tr("Lock"), this, [this, curve, c] { m_editor.setLocked(curve, !c->locked); });
+        menu.addAction(m_ui->actionDeleteCurve);
+    } else {
+        menu.addMenu(m_ui->menuNewCurve);
+        menu.addAction(m_ui->actionPaste);
+        menu.addSeparator();
+        menu.addAction(m_ui->actionZoomToFit);
+        menu.addAction(m_ui->actionActualSize);
+    }
+    menu.exec(screenPos);
+}
+
+}  // namespace curves::app

@@ -1,0 +1,11 @@
+# The canvas: scene, items and view. Widgets, no knowledge of the main window.
+add_library(curves_view STATIC
+    curve_path_item.cpp
+    curve_scene.cpp
+    curve_view.cpp
+    handles_item.cpp
+)
+add_library(curves::view ALIAS curves_view)
+target_include_directories(curves_view PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(curves_view PUBLIC curves::model Qt6::Widgets PRIVATE curves_warnings)
+target_compile_definitions(curves_view PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)

@@ -1,0 +1,402 @@
+#include "view/curve_scene.h"
+
+#include "engine/analysis.h"
+#include "view/curve_path_item.h"
+#include "view/scene_coordinates.h"
+
+#include <QGraphicsRectItem>
+#include <QGraphicsSceneContextMenuEvent>
+#include <QGraphicsSceneMouseEvent>
+#include <QKeyEvent>
+
+#include <cmath>
+
+namespace curves::view {
+
+CurveScene::CurveScene(const model::Document& document, model::Editor& editor, model::Selection& selection,
+                       QObject* parent)
+    : QGraphicsScene(parent), m_document(document), m_editor(editor), m_selection(selection)
+{
+    setItemIndexMethod(QGraphicsScene::NoIndex);  // few, large items that move often
+    m_handles = new HandlesItem(document, selection);
+    QGraphicsScene::addItem(m_handles);
+    using model::Document;
+    connect(&document, &Document::modelReset, this, &CurveScene::rebuildItems);
+    connect(&document, &Document::curveInserted, this, [this](model::CurveId id) {
+        addItem(id);
+        restack();
+    });
+    connect(&document, &Document::curveRemoved, this, [this](model::CurveId id) {
+        if (auto it = m_items.find(id); it != m_items.end()) {
+            delete it->second;
+            m_items.erase(it);
+        }
+        restack();
+    });
+    connect(&document, &Document::curveMoved, this, &CurveScene::restack);
+    connect(&document, &Document::geometryChanged, this, [this](model::CurveId id, int first, int count) {
+        if (auto it = m_items.find(id); it != m_items.end())
+            it->second->refresh(first, count);
+    });
+    auto pointsChanged = [this](model::CurveId id) {
+        if (auto it = m_items.find(id); it != m_items.end())
+            it->second->refreshControlPolygon();
+        if (id == m_handles->curve())
+            m_handles->refresh();
+    };
+    connect(&document, &Document::pointsChanged, this, pointsChanged);
+    connect(&document, &Document::pointsInserted, this, pointsChanged);
+    connect(&document, &Document::pointsRemoved, this, pointsChanged);
+    connect(&document, &Document::curveChanged, this, [this](model::CurveId id, model::CurveChanges) {
+        if (auto it = m_items.find(id); it != m_items.end()) {
+            it->second->setVisible(m_document.curve(id)->visible);
+            it->second->refresh();
+        }
+        if (id == m_handles->curve())
+            m_handles->refresh();
+    });
+    connect(&selection, &model::Selection::currentCurveChanged, this, &CurveScene::onCurrentCurveChanged);
+    connect(&selection, &model::Selection::pointsSelectionChanged, this, [this] { m_handles->update(); });
+    rebuildItems();
+}
+
+CurveScene::~CurveScene() = default;
+
+void CurveScene::rebuildItems()
+{
+    cancelGesture();
+    for (auto& [id, item] : m_items)
+        delete item;
+    m_items.clear();
+    for (const model::CurveData& c : m_document.project().curves)
+        addItem(c.id);
+    restack();
+    onCurrentCurveChanged(m_selection.currentCurve());
+}
+
+void CurveScene::addItem(model::CurveId id)
+{
+    auto* item = new CurvePathItem(m_document, id);
+    item->setShowControlPolygon(m_showPolygon);
+    item->setShowComb(m_showComb);
+    item->setVisible(m_document.curve(id)->visible);
+    item->setCurrent(id == m_selection.currentCurve());
+    QGraphicsScene::addItem(item);
+    m_items.emplace(id, item);
+}
+
+void CurveScene::restack()
+{
+    for (int row = 0; row < m_document.curveCount(); ++row)
+        if (auto it = m_items.find(m_document.curveAt(row).id); it != m_items.end())
+            it->second->setZValue(row);
+}
+
+void CurveScene::onCurrentCurveChanged(model::CurveId id)
+{
+    for (auto& [curve, item] : m_items)
+        item->setCurrent(curve == id);
+    m_handles->setCurve(id);
+}
+
+void CurveScene::setTool(Tool tool)
+{
+    cancelGesture();
+    m_tool = tool;
+}
+
+void CurveScene::setPixelSize(double sceneUnitsPerPixel)
+{
+    m_pixel = sceneUnitsPerPixel;
+    m_handles->setPixelSize(sceneUnitsPerPixel);
+}
+
+void CurveScene::setShowControlPolygon(bool show)
+{
+    m_showPolygon = show;
+    for (auto& [id, item] : m_items)
+        item->setShowControlPolygon(show);
+}
+
+void CurveScene::setShowComb(bool show)
+{
+    m_showComb = show;
+    for (auto& [id, item] : m_items)
+        item->setShowComb(show);
+}
+
+QRectF CurveScene::contentRect() const
+{
+    QRectF r;
+    for (const auto& [id, item] : m_items)
+        if (item->isVisible())
+            r = r.united(item->boundingRect());
+    return r.united(m_handles->boundingRect());
+}
+
+std::optional<HandleRef> CurveScene::handleAt(const QPointF& scenePos) const
+{
+    return m_handles->handleAt(scenePos);
+}
+
+std::optional<CurveScene::CurveHit> CurveScene::curveAt(const QPointF& scenePos) const
+{
+    const double reach = HandlesItem::hitPixels * m_pixel;
+    const engine::Vec3 query = fromScene(scenePos);
+    for (int row = m_document.curveCount() - 1; row >= 0; --row) {  // topmost first
+        const model::CurveData& c = m_document.curveAt(row);
+        const engine::PiecewiseCurve* curve = m_document.solved(c.id);
+        const auto it = m_items.find(c.id);
+        if (!c.visible || !curve || it == m_items.end() ||
+            !it->second->boundingRect().adjusted(-reach, -reach, reach, reach).contains(scenePos))
+            continue;
+        engine::Vec3 flat = query;  // 3-D curves are hit from above
+        const auto nearest = engine::nearestPoint(*curve, flat);
+        if (!nearest)
+            continue;
+        const QPointF onCurve = toScene(nearest->point);
+        if (std::hypot(onCurve.x() - scenePos.x(), onCurve.y() - scenePos.y()) <= reach + c.style.width / 2)
+            return CurveHit{c.id, nearest->segment, nearest->t};
+    }
+    return std::nullopt;
+}
+
+QPointF CurveScene::snapped(const QPointF& p, Qt::KeyboardModifiers modifiers) const
+{
+    if (!m_snap || (modifiers & Qt::AltModifier) || !(m_gridStep > 0))
+        return p;
+    return {std::round(p.x() / m_gridStep) * m_gridStep, std::round(p.y() / m_gridStep) * m_gridStep};
+}
+
+void CurveScene::beginHandleDrag(const HandleRef& handle, const QPointF& pos, Qt::KeyboardModifiers modifiers)
+{
+    const model::CurveData* c = m_document.curve(m_handles->curve());
+    if (!c)
+        return;
+    const bool extend = modifiers & (Qt::ShiftModifier | Qt::ControlModifier);
+    if (handle.kind == HandleRef::Kind::Point) {
+        if (extend)
+            m_selection.selectPoints({handle.index}, model::Selection::Mode::Toggle);
+        else if (!m_selection.isSelected(handle.index))
+            m_selection.selectPoints({handle.index});
+        if (!m_selection.isSelected(handle.index))
+            return;  // toggled off: nothing to drag
+    }
+    m_drag = {};
+    m_drag.active = true;
+    m_drag.handle = handle;
+    m_drag.gesture = m_editor.beginGesture();
+    m_drag.pressPos = pos;
+    if (handle.kind == HandleRef::Kind::Point) {
+        m_drag.indices = m_selection.points();
+        // the grabbed point first: it is the one that snaps
+        std::erase(m_drag.indices, handle.index);
+        m_drag.indices.insert(m_drag.indices.begin(), handle.index);
+        for (int i : m_drag.indices)
+            m_drag.starts.push_back(c->spec.points[std::size_t(i)]);
+    } else {
+        m_drag.indices = {handle.index};
+        m_drag.starts = {c->spec.tangents[std::size_t(handle.index)]};
+    }
+}
+
+void CurveScene::dragTo(const QPointF& pos, Qt::KeyboardModifiers modifiers)
+{
+    const model::CurveId id = m_handles->curve();
+    const model::CurveData* c = m_document.curve(id);
+    if (!c || c->locked)
+        return;
+    if (m_drag.handle.kind == HandleRef::Kind::Tangent) {
+        const engine::Vec3& p = c->spec.points[std::size_t(m_drag.handle.index)];
+        const QPointF knob = snapped(HandlesItem::tangentKnob(p, m_drag.starts.front()) + (pos - m_drag.pressPos), modifiers);
+        const engine::Vec3 m = 3.0 * (fromScene(knob, p.z() + m_drag.starts.front().z() / 3.0) - p);
+        m_editor.moveTangent(id, m_drag.handle.index, m, m_drag.gesture);
+        return;
+    }
+    // the grabbed point snaps; the others keep their offsets to it
+    const QPointF grabbed = toScene(m_drag.starts.front());
+    const QPointF delta = snapped(grabbed + (pos - m_drag.pressPos), modifiers) - grabbed;
+    std::vector<engine::Vec3> to;
+    to.reserve(m_drag.starts.size());
+    for (const engine::Vec3& start : m_drag.starts)
+        to.push_back(fromScene(toScene(start) + delta, start.z()));
+    m_editor.movePoints(id, m_drag.indices, std::move(to), m_drag.gesture);
+}
+
+void CurveScene::cancelGesture()
+{
+    if (!m_drag.active)
+        return;
+    if (m_drag.band) {
+        delete m_drag.bandItem;
+    } else if (const model::CurveData* c = m_document.curve(m_handles->curve()); c && !c->locked) {
+        // back to the start under the same gesture: the merged entry becomes obsolete and vanishes
+        if (m_drag.handle.kind == HandleRef::Kind::Tangent)
+            m_editor.moveTangent(c->id, m_drag.handle.index, m_drag.starts.front(), m_drag.gesture);
+        else
+            m_editor.movePoints(c->id, m_drag.indices, m_drag.starts, m_drag.gesture);
+    }
+    m_drag = {};
+}
+
+void CurveScene::addPointAt(const QPointF& pos, Qt::KeyboardModifiers modifiers)
+{
+    const QPointF at = snapped(pos, modifiers);
+    const model::CurveData* c = m_document.curve(m_selection.currentCurve());
+    if (c && !c->locked) {
+        m_editor.appendPoint(c->id, fromScene(at));
+        m_selection.selectPoints({int(m_document.curve(c->id)->spec.points.size()) - 1});
+        return;
+    }
+    const model::CurveId id = m_editor.addCurve(m_newCurveKind, {fromScene(at)});
+    m_selection.setCurrentCurve(id);
+    m_selection.selectPoints({0});
+}
+
+void CurveScene::finishBand(const QPointF& pos)
+{
+    const QRectF rect = QRectF(m_drag.pressPos, pos).normalized();
+    delete m_drag.bandItem;
+    const bool additive = m_drag.additive;
+    m_drag = {};
+    m_selection.selectPoints(m_handles->pointsIn(rect), additive ? model::Selection::Mode::Add : model::Selection::Mode::Replace);
+}
+
+void CurveScene::mousePressEvent(QGraphicsSceneMouseEvent* event)
+{
+    if (event->button() != Qt::LeftButton) {
+        QGraphicsScene::mousePressEvent(event);
+        return;
+    }
+    const QPointF pos = event->scenePos();
+    if (auto handle = handleAt(pos)) {
+        beginHandleDrag(*handle, pos, event->modifiers());
+        event->accept();
+        return;
+    }
+    if (m_tool == Tool::Add) {
+        addPointAt(pos, event->modifiers());
+        event->accept();
+        return;
+    }
+    if (auto hit = curveAt(pos)) {
+        m_selection.setCurrentCurve(hit->id);
+        event->accept();
+        return;
+    }
+    // empty space: a rubber band
+    m_drag = {};
+    m_drag.active = true;
+    m_drag.band = true;
+    m_drag.pressPos = pos;
+    m_drag.additive = event->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier);
+    m_drag.bandItem = new QGraphicsRectItem(QRectF(pos, pos));
+    QPen pen(QColor(0, 120, 215), 0, Qt::DashLine);
+    m_drag.bandItem->setPen(pen);
+    m_drag.bandItem->setBrush(QColor(0, 120, 215, 30));
+    m_drag.bandItem->setZValue(2e6);
+    QGraphicsScene::addItem(m_drag.bandItem);
+    event->accept();
+}
+
+void CurveScene::mouseMoveEvent(QGraphicsSceneMouseEvent* event)
+{
+    const QPointF pos = event->scenePos();
+    emit cursorMoved(QPointF(pos.x(), -pos.y()));
+    if (m_drag.active && m_drag.band) {
+        m_drag.bandItem->setRect(QRectF(m_drag.pressPos, pos).normalized());
+    } else if (m_drag.active && (event->buttons() & Qt::LeftButton)) {
+        dragTo(pos, event->modifiers());
+    } else if (!event->buttons()) {
+        m_handles->setHovered(handleAt(pos));
+    }
+    QGraphicsScene::mouseMoveEvent(event);
+}
+
+void CurveScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* event)
+{
+    if (event->button() == Qt::LeftButton && m_drag.active) {
+        if (m_drag.band)
+            finishBand(event->scenePos());
+        else
+            m_drag = {};
+        event->accept();
+        return;
+    }
+    QGraphicsScene::mouseReleaseEvent(event);
+}
+
+void CurveScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent* event)
+{
+    if (event->button() != Qt::LeftButton || handleAt(event->scenePos())) {
+        QGraphicsScene::mouseDoubleClickEvent(event);
+        return;
+    }
+    cancelGesture();
+    if (auto hit = curveAt(event->scenePos())) {
+        m_selection.setCurrentCurve(hit->id);
+        if (auto index = m_editor.insertPointOnCurve(hit->id, hit->segment, hit->t))
+            m_selection.selectPoints({*index});
+        event->accept();
+    }
+}
+
+void CurveScene::deleteSelectedPoints()
+{
+    const std::vector<int> points = m_selection.points();
+    if (!points.empty() && m_editor.deletePoints(m_selection.currentCurve(), points))
+        m_selection.clearPoints();
+}
+
+void CurveScene::nudgeSelection(double dx, double dy)
+{
+    const model::CurveData* c = m_document.curve(m_selection.currentCurve());
+    if (!c || m_selection.points().empty())
+        return;
+    std::vector<engine::Vec3> to;
+    for (int i : m_selection.points())
+        to.push_back(c->spec.points[std::size_t(i)] + engine::Vec3(dx, dy, 0));
+    m_editor.movePoints(c->id, m_selection.points(), std::move(to), m_editor.beginGesture());
+}
+
+void CurveScene::keyPressEvent(QKeyEvent* event)
+{
+    const double step = m_gridStep * ((event->modifiers() & Qt::ShiftModifier) ? 10.0 : 1.0);
+    switch (event->key()) {
+    case Qt::Key_Escape:
+        if (m_drag.active)
+            cancelGesture();
+        else
+            m_selection.clearPoints();
+        break;
+    case Qt::Key_Delete:
+    case Qt::Key_Backspace: deleteSelectedPoints(); break;
+    case Qt::Key_Left: nudgeSelection(-step, 0); break;
+    case Qt::Key_Right: nudgeSelection(step, 0); break;
+    case Qt::Key_Up: nudgeSelection(0, step); break;
+    case Qt::Key_Down: nudgeSelection(0, -step); break;
+    default: QGraphicsScene::keyPressEvent(event); return;
+    }
+    event->accept();
+}
+
+void CurveScene::contextMenuEvent(QGraphicsSceneContextMenuEvent* event)
+{
+    const QPointF pos = event->scenePos();
+    int point = -1;
+    if (auto handle = handleAt(pos); handle && handle->kind == HandleRef::Kind::Point) {
+        point = handle->index;
+        if (!m_selection.isSelected(point))
+            m_selection.selectPoints({point});
+        emit contextMenuWanted(event->screenPos(), m_selection.currentCurve(), point, -1, 0.0);
+        return;
+    }
+    if (auto hit = curveAt(pos)) {
+        m_selection.setCurrentCurve(hit->id);
+        emit contextMenuWanted(event->screenPos(), hit->id, -1, hit->segment, hit->t);
+        return;
+    }
+    emit contextMenuWanted(event->screenPos(), model::CurveId{}, -1, -1, 0.0);
+}
+
+}  // namespace curves::view

@@ -1,0 +1,112 @@
+#pragma once
+// The canvas's scene: one CurvePathItem per curve and one HandlesItem for the current curve, kept
+// in step with the document through its fine-grained signals (nothing is rebuilt for a one-point
+// change). The scene owns the mouse gestures: dragging points and handles (one undo step, Escape
+// cancels), rubber-band selection, Shift/Ctrl-click, the Add tool, double-click to insert a point
+// on a curve, Delete, and arrow-key nudges by one grid step (Shift: ten).
+
+#include "model/document.h"
+#include "model/editor.h"
+#include "model/selection.h"
+#include "view/handles_item.h"
+
+#include <QGraphicsScene>
+
+#include <unordered_map>
+
+class QGraphicsRectItem;
+
+namespace curves::view {
+
+class CurvePathItem;
+
+class CurveScene final : public QGraphicsScene {
+    Q_OBJECT
+    Q_DISABLE_COPY_MOVE(CurveScene)
+
+public:
+    enum class Tool { Select, Add };
+
+    CurveScene(const model::Document& document, model::Editor& editor, model::Selection& selection,
+               QObject* parent = nullptr);
+    ~CurveScene() override;
+
+    void setTool(Tool tool);
+    [[nodiscard]] Tool tool() const noexcept { return m_tool; }
+    void setNewCurveKind(engine::CurveKind kind) { m_newCurveKind = kind; }
+    [[nodiscard]] engine::CurveKind newCurveKind() const noexcept { return m_newCurveKind; }
+    void setSnapToGrid(bool snap) { m_snap = snap; }
+    [[nodiscard]] bool snapToGrid() const noexcept { return m_snap; }
+    void setGridStep(double step) { m_gridStep = step; }
+    [[nodiscard]] double gridStep() const noexcept { return m_gridStep; }
+    void setPixelSize(double sceneUnitsPerPixel);
+    void setShowControlPolygon(bool show);
+    void setShowComb(bool show);
+
+    // The bounding rectangle of every visible curve and its points (for Zoom to Fit).
+    [[nodiscard]] QRectF contentRect() const;
+    // The topmost visible curve within a few pixels of scenePos, and where on it.
+    struct CurveHit {
+        model::CurveId id;
+        int segment = 0;
+        double t = 0.0;
+    };
+    [[nodiscard]] std::optional<CurveHit> curveAt(const QPointF& scenePos) const;
+    [[nodiscard]] std::optional<HandleRef> handleAt(const QPointF& scenePos) const;
+    [[nodiscard]] bool isDragging() const noexcept { return m_drag.active; }
+
+    void deleteSelectedPoints();
+    void nudgeSelection(double dx, double dy);
+    void cancelGesture();
+
+signals:
+    void cursorMoved(const QPointF& documentPos);
+    void contextMenuWanted(const QPoint& screenPos, curves::model::CurveId curve, int pointIndex, int segment, double t);
+
+protected:
+    void mousePressEvent(QGraphicsSceneMouseEvent* event) override;
+    void mouseMoveEvent(QGraphicsSceneMouseEvent* event) override;
+    void mouseReleaseEvent(QGraphicsSceneMouseEvent* event) override;
+    void mouseDoubleClickEvent(QGraphicsSceneMouseEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void contextMenuEvent(QGraphicsSceneContextMenuEvent* event) override;
+
+private:
+    struct Drag {
+        bool active = false;
+        bool band = false;
+        HandleRef handle;
+        quint64 gesture = 0;
+        QPointF pressPos;
+        std::vector<int> indices;
+        std::vector<engine::Vec3> starts;  // points, or the one tangent
+        QGraphicsRectItem* bandItem = nullptr;
+        bool additive = false;
+    };
+
+    void rebuildItems();
+    void addItem(model::CurveId id);
+    void restack();
+    void onCurrentCurveChanged(model::CurveId id);
+    [[nodiscard]] QPointF snapped(const QPointF& scenePos, Qt::KeyboardModifiers modifiers) const;
+    void beginHandleDrag(const HandleRef& handle, const QPointF& pos, Qt::KeyboardModifiers modifiers);
+    void dragTo(const QPointF& pos, Qt::KeyboardModifiers modifiers);
+    void addPointAt(const QPointF& pos, Qt::KeyboardModifiers modifiers);
+    void finishBand(const QPointF& pos);
+
+    const model::Document& m_document;
+    model::Editor& m_editor;
+    model::Selection& m_selection;
+    std::unordered_map<model::CurveId, CurvePathItem*> m_items;
+    HandlesItem* m_handles = nullptr;
+    Tool m_tool = Tool::Select;
+    engine::CurveKind m_newCurveKind = engine::CurveKind::CatmullRom;
+    bool m_snap = false;
+    double m_gridStep = 1.0;
+    double m_pixel = 1.0;
+    bool m_showPolygon = false;
+    bool m_showComb = false;
+    Drag m_drag;
+};
+
+}  // namespace curves::view

@@ -1,0 +1,271 @@
+#include "view/curve_view.h"
+
+#include "view/curve_scene.h"
+
+#include <QKeyEvent>
+#include <QPainter>
+#include <QScrollBar>
+#include <QWheelEvent>
+
+#include <cmath>
+
+namespace curves::view {
+
+namespace {
+
+constexpr double minZoom = 1e-6, maxZoom = 1e7;  // pixels per unit
+constexpr double minorPixels = 10.0;            // the minor grid step is at least this on screen
+
+// The smallest of 1, 2, 5 x 10^k at least `least`.
+double niceStep(double least)
+{
+    const double decade = std::pow(10.0, std::floor(std::log10(least)));
+    for (double m : {1.0, 2.0, 5.0, 10.0})
+        if (m * decade >= least)
+            return m * decade;
+    return 10.0 * decade;
+}
+
+QString label(double v, double step)
+{
+    const int decimals = std::max(0, int(-std::floor(std::log10(step) + 1e-9)));
+    return QString::number(std::abs(v) < step * 1e-6 ? 0.0 : v, 'f', decimals);
+}
+
+}  // namespace
+
+CurveView::CurveView(CurveScene* scene, QWidget* parent) : QGraphicsView(scene, parent), m_scene(scene)
+{
+    setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
+    setViewportUpdateMode(QGraphicsView::MinimalViewportUpdate);
+    setTransformationAnchor(QGraphicsView::NoAnchor);
+    setResizeAnchor(QGraphicsView::AnchorViewCenter);
+    setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    setDragMode(QGraphicsView::NoDrag);
+    setMouseTracking(true);
+    setFocusPolicy(Qt::StrongFocus);
+    setBackgroundBrush(Qt::white);
+    setCacheMode(QGraphicsView::CacheNone);
+    updateSceneRect();
+    zoomChangedInternally();
+}
+
+void CurveView::setUnits(model::Units units)
+{
+    m_units = units;
+    viewport()->update();
+}
+
+void CurveView::setShowGrid(bool show)
+{
+    m_showGrid = show;
+    resetCachedContent();
+    viewport()->update();
+}
+
+double CurveView::zoom() const
+{
+    return transform().m11();
+}
+
+double CurveView::actualSizeZoom() const
+{
+    return logicalDpiX() / 25.4 * model::millimetresPerUnit(m_units);
+}
+
+double CurveView::gridStep() const
+{
+    return niceStep(minorPixels / zoom());
+}
+
+void CurveView::updateSceneRect()
+{
+    // room to pan: the content plus several screens in every direction, at this zoom
+    const QRectF visible = mapToScene(viewport()->rect()).boundingRect();
+    const QRectF content = m_scene->contentRect();
+    const QRectF around = content.isValid() ? content.united(visible) : visible;
+    const double mx = 4 * visible.width(), my = 4 * visible.height();
+    setSceneRect(around.adjusted(-mx, -my, mx, my));
+}
+
+void CurveView::applyZoom(double pixelsPerUnit, const QPointF& keepScenePoint, const QPoint& atViewport)
+{
+    pixelsPerUnit = std::clamp(pixelsPerUnit, minZoom, maxZoom);
+    setTransform(QTransform::fromScale(pixelsPerUnit, pixelsPerUnit));
+    updateSceneRect();
+    // put keepScenePoint back under atViewport
+    const QPointF now = mapToScene(atViewport);
+    const QPointF centre = mapToScene(viewport()->rect().center());
+    centerOn(centre + (keepScenePoint - now));
+    updateSceneRect();
+    zoomChangedInternally();
+}
+
+void CurveView::zoomAt(const QPoint& viewportPos, double factor)
+{
+    applyZoom(zoom() * factor, mapToScene(viewportPos), viewportPos);
+}
+
+void CurveView::zoomChangedInternally()
+{
+    m_scene->setPixelSize(1.0 / zoom());
+    m_scene->setGridStep(gridStep());
+    emit zoomChanged(zoomPercent());
+}
+
+void CurveView::zoomIn()
+{
+    zoomAt(viewport()->rect().center(), 1.25);
+}
+
+void CurveView::zoomOut()
+{
+    zoomAt(viewport()->rect().center(), 0.8);
+}
+
+void CurveView::zoomToFit()
+{
+    QRectF content = m_scene->contentRect();
+    if (!content.isValid() || content.isEmpty())
+        content = QRectF(-50, -50, 100, 100);
+    const QRectF r = content.adjusted(-0.05 * content.width(), -0.05 * content.height(), 0.05 * content.width(),
+                                      0.05 * content.height());
+    const QSize v = viewport()->size();
+    const double z = std::min(v.width() / std::max(r.width(), 1e-12), v.height() / std::max(r.height(), 1e-12));
+    setTransform(QTransform::fromScale(std::clamp(z, minZoom, maxZoom), std::clamp(z, minZoom, maxZoom)));
+    updateSceneRect();
+    centerOn(r.center());
+    zoomChangedInternally();
+}
+
+void CurveView::actualSize()
+{
+    const QPoint centre = viewport()->rect().center();
+    applyZoom(actualSizeZoom(), mapToScene(centre), centre);
+}
+
+void CurveView::wheelEvent(QWheelEvent* event)
+{
+    const double steps = event->angleDelta().y() / 120.0;
+    if (steps != 0.0)
+        zoomAt(event->position().toPoint(), std::pow(1.2, steps));
+    event->accept();
+}
+
+void CurveView::mousePressEvent(QMouseEvent* event)
+{
+    if (event->button() == Qt::MiddleButton || (event->button() == Qt::LeftButton && m_spaceHeld)) {
+        m_panning = true;
+        m_panFrom = event->position().toPoint();
+        viewport()->setCursor(Qt::ClosedHandCursor);
+        event->accept();
+        return;
+    }
+    QGraphicsView::mousePressEvent(event);
+}
+
+void CurveView::mouseMoveEvent(QMouseEvent* event)
+{
+    if (m_panning) {
+        const QPoint now = event->position().toPoint();
+        const QPoint d = now - m_panFrom;
+        m_panFrom = now;
+        horizontalScrollBar()->setValue(horizontalScrollBar()->value() - d.x());
+        verticalScrollBar()->setValue(verticalScrollBar()->value() - d.y());
+        updateSceneRect();
+        event->accept();
+        return;
+    }
+    QGraphicsView::mouseMoveEvent(event);
+}
+
+void CurveView::mouseReleaseEvent(QMouseEvent* event)
+{
+    if (m_panning && (event->button() == Qt::MiddleButton || event->button() == Qt::LeftButton)) {
+        m_panning = false;
+        viewport()->setCursor(m_spaceHeld ? Qt::OpenHandCursor : Qt::ArrowCursor);
+        event->accept();
+        return;
+    }
+    QGraphicsView::mouseReleaseEvent(event);
+}
+
+void CurveView::keyPressEvent(QKeyEvent* event)
+{
+    if (event->key() == Qt::Key_Space && !event->isAutoRepeat()) {
+        m_spaceHeld = true;
+        viewport()->setCursor(Qt::OpenHandCursor);
+        event->accept();
+        return;
+    }
+    QGraphicsView::keyPressEvent(event);
+}
+
+void CurveView::keyReleaseEvent(QKeyEvent* event)
+{
+    if (event->key() == Qt::Key_Space && !event->isAutoRepeat()) {
+        m_spaceHeld = false;
+        viewport()->setCursor(Qt::ArrowCursor);
+        event->accept();
+        return;
+    }
+    QGraphicsView::keyReleaseEvent(event);
+}
+
+void CurveView::resizeEvent(QResizeEvent* event)
+{
+    QGraphicsView::resizeEvent(event);
+    updateSceneRect();
+}
+
+void CurveView::drawBackground(QPainter* painter, const QRectF& rect)
+{
+    painter->fillRect(rect, Qt::white);
+    if (!m_showGrid)
+        return;
+    const double minor = gridStep();
+    const double major = minor * 5.0 * (std::fmod(std::log10(minor) + 12.0, 1.0) > 0.5 ? 2.0 : 2.0);
+    const double pixel = 1.0 / zoom();
+    auto lines = [&](double step, const QColor& color) {
+        painter->setPen(QPen(color, pixel));
+        QVector<QLineF> v;
+        for (double x = std::floor(rect.left() / step) * step; x <= rect.right(); x += step)
+            v.append(QLineF(x, rect.top(), x, rect.bottom()));
+        for (double y = std::floor(rect.top() / step) * step; y <= rect.bottom(); y += step)
+            v.append(QLineF(rect.left(), y, rect.right(), y));
+        painter->drawLines(v);
+    };
+    painter->setRenderHint(QPainter::Antialiasing, false);
+    lines(minor, QColor(238, 238, 242));
+    lines(major, QColor(210, 212, 222));
+    painter->setPen(QPen(QColor(150, 150, 170), 1.5 * pixel));  // the axes
+    painter->drawLine(QLineF(0, rect.top(), 0, rect.bottom()));
+    painter->drawLine(QLineF(rect.left(), 0, rect.right(), 0));
+}
+
+void CurveView::drawForeground(QPainter* painter, const QRectF& rect)
+{
+    if (!m_showGrid)
+        return;
+    // labels of the major lines, drawn in screen space so they keep their size
+    const double major = gridStep() * 10.0;
+    painter->save();
+    painter->resetTransform();
+    QFont font = painter->font();
+    font.setPointSizeF(7.5);
+    painter->setFont(font);
+    painter->setPen(QColor(120, 120, 140));
+    const QRect v = viewport()->rect();
+    for (double x = std::floor(rect.left() / major) * major; x <= rect.right(); x += major) {
+        const QPoint p = mapFromScene(QPointF(x, 0));
+        painter->drawText(QPoint(p.x() + 3, v.bottom() - 4), label(x, major));
+    }
+    for (double y = std::floor(rect.top() / major) * major; y <= rect.bottom(); y += major) {
+        const QPoint p = mapFromScene(QPointF(0, y));
+        painter->drawText(QPoint(4, p.y() - 3), label(-y, major));
+    }
+    painter->restore();
+}
+
+}  // namespace curves::view

@@ -1,0 +1,65 @@
+#pragma once
+// The canvas widget: a QGraphicsView over a CurveScene with CAD navigation. The wheel zooms about
+// the cursor; the middle button or Space+drag pans; Zoom to Fit and Actual Size (1 mm on screen
+// per mm of document, at the screen's DPI). The background is an adaptive grid in document units
+// with labelled major lines and the axes; its minor step is the scene's snap and nudge step.
+
+#include "model/project.h"
+
+#include <QGraphicsView>
+
+namespace curves::view {
+
+class CurveScene;
+
+class CurveView final : public QGraphicsView {
+    Q_OBJECT
+    Q_DISABLE_COPY_MOVE(CurveView)
+
+public:
+    explicit CurveView(CurveScene* scene, QWidget* parent = nullptr);
+
+    void setUnits(model::Units units);
+    void setShowGrid(bool show);
+    [[nodiscard]] bool showGrid() const noexcept { return m_showGrid; }
+
+    [[nodiscard]] double zoom() const;            // screen pixels per document unit
+    [[nodiscard]] double actualSizeZoom() const;  // the zoom at which the drawing shows at true size
+    [[nodiscard]] double zoomPercent() const { return 100.0 * zoom() / actualSizeZoom(); }
+    void zoomAt(const QPoint& viewportPos, double factor);
+
+public slots:
+    void zoomIn();
+    void zoomOut();
+    void zoomToFit();
+    void actualSize();
+
+signals:
+    void zoomChanged(double percent);
+
+protected:
+    void wheelEvent(QWheelEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void keyReleaseEvent(QKeyEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+    void drawBackground(QPainter* painter, const QRectF& rect) override;
+    void drawForeground(QPainter* painter, const QRectF& rect) override;
+
+private:
+    void applyZoom(double pixelsPerUnit, const QPointF& keepScenePoint, const QPoint& atViewport);
+    void zoomChangedInternally();
+    void updateSceneRect();
+    [[nodiscard]] double gridStep() const;  // the minor step in document units
+
+    CurveScene* m_scene;
+    model::Units m_units = model::Units::Millimetres;
+    bool m_showGrid = true;
+    bool m_spaceHeld = false;
+    bool m_panning = false;
+    QPoint m_panFrom;
+};
+
+}  // namespace curves::view

@@ -1,0 +1,197 @@
+#include "view/handles_item.h"
+
+#include "view/scene_coordinates.h"
+
+#include <QPainter>
+#include <QStyleOptionGraphicsItem>
+
+#include <cmath>
+
+namespace curves::view {
+
+namespace {
+
+using engine::CurveKind;
+
+const QColor pointColor(30, 30, 30);
+const QColor controlColor(90, 90, 200);
+const QColor selectedColor(230, 110, 0);
+const QColor hoverColor(0, 150, 255);
+
+bool isBezierControl(const engine::CurveSpec& spec, std::size_t i)
+{
+    return spec.kind == CurveKind::Bezier && i % 3 != 0;
+}
+
+}  // namespace
+
+HandlesItem::HandlesItem(const model::Document& document, const model::Selection& selection)
+    : m_document(document), m_selection(selection)
+{
+    setFlag(ItemUsesExtendedStyleOption);
+    setZValue(1e6);  // above every curve
+}
+
+const model::CurveData* HandlesItem::data() const
+{
+    return m_document.curve(m_curve);
+}
+
+QPointF HandlesItem::tangentKnob(const engine::Vec3& point, const engine::Vec3& tangent)
+{
+    return toScene(point + tangent / 3.0);
+}
+
+void HandlesItem::setCurve(model::CurveId id)
+{
+    m_curve = id;
+    m_hovered.reset();
+    refresh();
+}
+
+void HandlesItem::setPixelSize(double sceneUnitsPerPixel)
+{
+    if (sceneUnitsPerPixel == m_pixel)
+        return;
+    m_pixel = sceneUnitsPerPixel;
+    refresh();
+}
+
+void HandlesItem::setHovered(std::optional<HandleRef> handle)
+{
+    if (handle == m_hovered)
+        return;
+    m_hovered = handle;
+    update();
+}
+
+void HandlesItem::refresh()
+{
+    QRectF r;
+    const model::CurveData* c = data();
+    if (c && !c->spec.points.empty()) {
+        double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+        auto include = [&](const QPointF& q) {
+            x0 = std::min(x0, q.x());
+            y0 = std::min(y0, q.y());
+            x1 = std::max(x1, q.x());
+            y1 = std::max(y1, q.y());
+        };
+        for (const engine::Vec3& p : c->spec.points)
+            include(toScene(p));
+        if (c->spec.kind == CurveKind::Hermite)
+            for (std::size_t i = 0; i < c->spec.tangents.size() && i < c->spec.points.size(); ++i)
+                include(tangentKnob(c->spec.points[i], c->spec.tangents[i]));
+        const double pad = 2 * hitPixels * m_pixel;
+        r = QRectF(QPointF(x0, y0), QPointF(x1, y1)).adjusted(-pad, -pad, pad, pad);
+    }
+    if (r != m_bounds) {
+        prepareGeometryChange();
+        m_bounds = r;
+    }
+    update();
+}
+
+QRectF HandlesItem::boundingRect() const
+{
+    return m_bounds;
+}
+
+std::optional<HandleRef> HandlesItem::handleAt(const QPointF& scenePos) const
+{
+    const model::CurveData* c = data();
+    if (!c)
+        return std::nullopt;
+    const double reach = hitPixels * m_pixel;
+    double best = reach * reach;
+    std::optional<HandleRef> found;
+    auto consider = [&](const QPointF& q, HandleRef ref) {
+        const QPointF d = q - scenePos;
+        const double d2 = d.x() * d.x() + d.y() * d.y();
+        if (d2 <= best) {
+            best = d2;
+            found = ref;
+        }
+    };
+    const auto& points = c->spec.points;
+    for (std::size_t i = 0; i < points.size(); ++i)
+        consider(toScene(points[i]), {HandleRef::Kind::Point, int(i)});
+    if (c->spec.kind == CurveKind::Hermite)
+        for (std::size_t i = 0; i < c->spec.tangents.size() && i < points.size(); ++i)
+            consider(tangentKnob(points[i], c->spec.tangents[i]), {HandleRef::Kind::Tangent, int(i)});
+    return found;
+}
+
+std::vector<int> HandlesItem::pointsIn(const QRectF& sceneRect) const
+{
+    std::vector<int> inside;
+    const model::CurveData* c = data();
+    if (!c)
+        return inside;
+    const QRectF r = sceneRect.normalized();
+    for (std::size_t i = 0; i < c->spec.points.size(); ++i)
+        if (r.contains(toScene(c->spec.points[i])))
+            inside.push_back(int(i));
+    return inside;
+}
+
+void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget*)
+{
+    const model::CurveData* c = data();
+    if (!c || !c->visible)
+        return;
+    const double pixel = 1.0 / std::max(painter->worldTransform().m11(), 1e-12);
+    const QRectF exposed = option->exposedRect.adjusted(-10 * pixel, -10 * pixel, 10 * pixel, 10 * pixel);
+    const auto& spec = c->spec;
+    const auto& points = spec.points;
+    // count what is visible first: too many handles are drawn as dots, cheaply
+    std::vector<int> visible;
+    for (std::size_t i = 0; i < points.size(); ++i)
+        if (exposed.contains(toScene(points[i])))
+            visible.push_back(int(i));
+    painter->setRenderHint(QPainter::Antialiasing);
+    if (int(visible.size()) > denseThreshold) {
+        painter->setPen(QPen(pointColor, 2 * pixel, Qt::SolidLine, Qt::RoundCap));
+        QList<QPointF> dots;
+        for (int i : visible)
+            dots.append(toScene(points[std::size_t(i)]));
+        painter->drawPoints(dots.constData(), int(dots.size()));
+        return;
+    }
+    // handle lines: Bézier controls to their anchors, Hermite knobs to their points
+    painter->setPen(QPen(controlColor, pixel));
+    if (spec.kind == CurveKind::Bezier) {
+        for (int i : visible)
+            if (i % 3 != 0) {
+                const int anchor = i % 3 == 1 ? i - 1 : (i + 1) % int(points.size());
+                painter->drawLine(toScene(points[std::size_t(i)]), toScene(points[std::size_t(anchor)]));
+            }
+    } else if (spec.kind == CurveKind::Hermite) {
+        for (int i : visible)
+            if (std::size_t(i) < spec.tangents.size())
+                painter->drawLine(toScene(points[std::size_t(i)]), tangentKnob(points[std::size_t(i)], spec.tangents[std::size_t(i)]));
+    }
+    const double r = markerPixels * pixel;
+    const bool editable = !c->locked;
+    for (int i : visible) {
+        const QPointF q = toScene(points[std::size_t(i)]);
+        const bool selected = m_selection.isSelected(i);
+        const bool hovered = m_hovered && m_hovered->kind == HandleRef::Kind::Point && m_hovered->index == i;
+        const double size = hovered ? r * 1.35 : r;
+        painter->setPen(QPen(hovered ? hoverColor : (editable ? pointColor : QColor(150, 150, 150)), 1.2 * pixel));
+        painter->setBrush(selected ? selectedColor : QColor(255, 255, 255));
+        if (isBezierControl(spec, std::size_t(i)))
+            painter->drawEllipse(q, size * 0.85, size * 0.85);
+        else
+            painter->drawRect(QRectF(q.x() - size, q.y() - size, 2 * size, 2 * size));
+        if (spec.kind == CurveKind::Hermite && std::size_t(i) < spec.tangents.size()) {
+            const bool knobHovered = m_hovered && m_hovered->kind == HandleRef::Kind::Tangent && m_hovered->index == i;
+            painter->setPen(QPen(knobHovered ? hoverColor : controlColor, 1.2 * pixel));
+            painter->setBrush(QColor(255, 255, 255));
+            const double k = knobHovered ? r * 1.2 : r * 0.85;
+            painter->drawEllipse(tangentKnob(points[std::size_t(i)], spec.tangents[std::size_t(i)]), k, k);
+        }
+    }
+}
+
+}  // namespace curves::view

@@ -1,0 +1,60 @@
+#pragma once
+// The handles of the current curve: one marker per control point (constant screen size at any
+// zoom), the two control handles of each Bézier anchor and the tangent handles of Hermite points,
+// drawn as lines from their point. One item paints and hit-tests them all, so a curve of 100,000
+// points costs no 100,000 items; only markers inside the exposed rectangle are drawn, and when
+// they would be too dense to use they are drawn as dots.
+
+#include "model/document.h"
+#include "model/selection.h"
+#include "view/scene_coordinates.h"
+
+#include <QGraphicsItem>
+
+#include <optional>
+
+namespace curves::view {
+
+struct HandleRef {
+    enum class Kind { Point, Tangent } kind = Kind::Point;
+    int index = 0;
+    friend bool operator==(const HandleRef&, const HandleRef&) = default;
+};
+
+class HandlesItem final : public QGraphicsItem {
+public:
+    HandlesItem(const model::Document& document, const model::Selection& selection);
+
+    [[nodiscard]] int type() const override { return HandlesItemType; }
+    void setCurve(model::CurveId id);
+    [[nodiscard]] model::CurveId curve() const noexcept { return m_curve; }
+    void refresh();  // points moved, inserted or removed
+    void setPixelSize(double sceneUnitsPerPixel);
+    void setHovered(std::optional<HandleRef> handle);
+
+    // The handle under `scenePos`, within a few pixels; tangent knobs win over points they cover.
+    [[nodiscard]] std::optional<HandleRef> handleAt(const QPointF& scenePos) const;
+    // Points inside a scene rectangle (rubber band).
+    [[nodiscard]] std::vector<int> pointsIn(const QRectF& sceneRect) const;
+    // Where a Hermite tangent's knob sits: p + m / 3 (the matching Bézier control point).
+    [[nodiscard]] static QPointF tangentKnob(const engine::Vec3& point, const engine::Vec3& tangent);
+
+    [[nodiscard]] QRectF boundingRect() const override;
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
+
+    static constexpr double markerPixels = 4.5;  // half the side of a point marker
+    static constexpr double hitPixels = 7.0;
+    static constexpr int denseThreshold = 4000;  // more visible handles than this are drawn as dots
+
+private:
+    [[nodiscard]] const model::CurveData* data() const;
+
+    const model::Document& m_document;
+    const model::Selection& m_selection;
+    model::CurveId m_curve;
+    QRectF m_bounds;
+    double m_pixel = 1.0;
+    std::optional<HandleRef> m_hovered;
+};
+
+}  // namespace curves::view
