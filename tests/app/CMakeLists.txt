@@ -4,3 +4,6 @@ target_compile_definitions(tst_cli PRIVATE
     CURVEDESIGNER_EXE="$<TARGET_FILE:curvedesigner>"
     CURVES_VERSION="${PROJECT_VERSION}")
 add_dependencies(tst_cli curvedesigner)
+
+# The window, driven through its widgets offscreen.
+curves_add_test(tst_main_window SOURCES tst_main_window.cpp LIBS curves_app)

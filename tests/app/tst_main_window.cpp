@@ -1,0 +1,317 @@
+// The designer window driven as a user would, offscreen, through the real widgets: dragging a
+// point is one undo step and Escape cancels it; undo and redo by shortcut; rubber band then
+// Delete; double-click inserts a point on the curve; the Add tool appends; tension through the
+// Properties panel (a slider drag is one step); an edit in the Points table; the save prompt on
+// close; a bad file shows its message and keeps the document; the Equations panel shows the
+// chapter's system; zoom keeps the point under the cursor and Zoom to Fit shows everything.
+
+#include "app/main_window.h"
+#include "app/panels/equations_panel.h"
+#include "app/panels/points_panel.h"
+#include "app/panels/properties_panel.h"
+#include "io/project_file.h"
+#include "support/bad_files.h"
+#include "view/curve_scene.h"
+#include "view/curve_view.h"
+#include "view/scene_coordinates.h"
+
+#include <QAbstractButton>
+#include <QApplication>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QMessageBox>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextBrowser>
+#include <QTimer>
+
+using namespace curves;
+using engine::Vec3;
+
+namespace {
+
+const QString examples = QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/");
+
+QPoint toViewport(app::MainWindow& w, const Vec3& p)
+{
+    return w.canvas()->mapFromScene(view::toScene(p));
+}
+
+void send(QWidget* target, QEvent::Type type, const QPoint& pos, Qt::MouseButton button, Qt::MouseButtons buttons,
+          Qt::KeyboardModifiers modifiers = Qt::NoModifier)
+{
+    QMouseEvent e(type, QPointF(pos), QPointF(target->mapToGlobal(pos)), button, buttons, modifiers);
+    QApplication::sendEvent(target, &e);
+}
+
+// Press at `from`, move in steps to `to` with the button held, release (unless `release` is false).
+void drag(QWidget* viewport, const QPoint& from, const QPoint& to, int steps = 10, bool release = true)
+{
+    send(viewport, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+    for (int k = 1; k <= steps; ++k)
+        send(viewport, QEvent::MouseMove, from + (to - from) * k / steps, Qt::NoButton, Qt::LeftButton);
+    if (release)
+        send(viewport, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+}
+
+// Answers the next modal message box with `button`, remembering its text.
+void answerNextMessageBox(QMessageBox::StandardButton button, QString* text = nullptr)
+{
+    QTimer::singleShot(0, [button, text] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        if (!box)
+            return;
+        if (text)
+            *text = box->text();
+        box->button(button)->click();
+    });
+}
+
+}  // namespace
+
+class MainWindowTest final : public QObject {
+    Q_OBJECT
+
+private:
+    std::unique_ptr<app::MainWindow> window;
+    QWidget* viewport() const { return window->canvas()->viewport(); }
+    QAction* action(const char* name) const { return window->findChild<QAction*>(QLatin1String(name)); }
+    const model::CurveData& curve(int row) const { return window->document().curveAt(row); }
+
+    void open(const QString& name)
+    {
+        QVERIFY(window->openFile(examples + name));
+        QTest::qWait(20);  // the fit after opening runs from the event loop
+    }
+
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void init()
+    {
+        window = std::make_unique<app::MainWindow>();
+        window->resize(1300, 850);
+        window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+    }
+
+    void cleanup()
+    {
+        window->document().undoStack().setClean();  // no prompt when the window goes
+        window.reset();
+    }
+
+    void draggingAPointIsOneUndoStepAndFollowsTheMouse()
+    {
+        open(QStringLiteral("closed-natural.curves"));
+        const Vec3 start = curve(0).spec.points[2];
+        const QPoint from = toViewport(*window, start);
+        drag(viewport(), from, from + QPoint(60, -40));
+        const double zoom = window->canvas()->zoom();
+        const Vec3 moved = curve(0).spec.points[2];
+        QVERIFY(std::abs(moved.x() - (start.x() + 60 / zoom)) < 1.5 / zoom);
+        QVERIFY(std::abs(moved.y() - (start.y() + 40 / zoom)) < 1.5 / zoom);
+        QCOMPARE(window->document().undoStack().count(), 1);
+        QCOMPARE(window->document().undoStack().text(0), QStringLiteral("Move point 2"));
+        QVERIFY(window->isWindowModified());
+    }
+
+    void escapeCancelsADragWithoutAnUndoStep()
+    {
+        open(QStringLiteral("closed-natural.curves"));
+        const Vec3 start = curve(0).spec.points[3];
+        const QPoint from = toViewport(*window, start);
+        drag(viewport(), from, from + QPoint(50, 50), 5, false);
+        QVERIFY(curve(0).spec.points[3] != start);
+        QTest::keyClick(viewport(), Qt::Key_Escape);
+        send(viewport(), QEvent::MouseButtonRelease, from + QPoint(50, 50), Qt::LeftButton, Qt::NoButton);
+        QCOMPARE(curve(0).spec.points[3], start);
+        QCOMPARE(window->document().undoStack().count(), 0);
+    }
+
+    void undoAndRedoByShortcut()
+    {
+        open(QStringLiteral("closed-natural.curves"));
+        const Vec3 start = curve(0).spec.points[2];
+        const QPoint from = toViewport(*window, start);
+        drag(viewport(), from, from + QPoint(30, 0));
+        const Vec3 moved = curve(0).spec.points[2];
+        QTest::keyClick(viewport(), Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(curve(0).spec.points[2], start);
+        QTest::keyClick(viewport(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+        QCOMPARE(curve(0).spec.points[2], moved);
+    }
+
+    void rubberBandSelectsThenDeleteRemoves()
+    {
+        open(QStringLiteral("cardinal-tension.curves"));
+        window->selection().setCurrentCurve(curve(1).id);
+        // a band around points 1 and 2 of the middle curve: (20, 30) and (40, 5)
+        const QPoint a = toViewport(*window, Vec3(15, 36, 0)), b = toViewport(*window, Vec3(45, 1, 0));
+        drag(viewport(), a, b);
+        QCOMPARE(window->selection().points(), (std::vector<int>{1, 2}));
+        QTest::keyClick(viewport(), Qt::Key_Delete);
+        QCOMPARE(int(curve(1).spec.points.size()), 4);
+        QCOMPARE(window->document().undoStack().count(), 1);
+        QCOMPARE(window->document().undoStack().text(0), QStringLiteral("Delete 2 points"));
+    }
+
+    void doubleClickInsertsAPointOnTheCurve()
+    {
+        open(QStringLiteral("chapter-catmull-rom.curves"));
+        const Vec3 on = window->document().solved(curve(0).id)->point(1, 0.5);
+        QTest::mouseDClick(viewport(), Qt::LeftButton, {}, toViewport(*window, on));
+        QCOMPARE(int(curve(0).spec.points.size()), 5);
+        QVERIFY((curve(0).spec.points[2] - on).norm() < 0.05);
+        QCOMPARE(window->selection().points(), std::vector<int>{2});
+    }
+
+    void theAddToolAppendsPointsWhereClicked()
+    {
+        open(QStringLiteral("chapter-catmull-rom.curves"));
+        action("actionAddTool")->trigger();
+        const Vec3 target(6, 1, 0);
+        QTest::mouseClick(viewport(), Qt::LeftButton, {}, toViewport(*window, target));
+        QCOMPARE(int(curve(0).spec.points.size()), 5);
+        QVERIFY((curve(0).spec.points[4] - target).norm() < 2.0 / window->canvas()->zoom());
+        // a new curve from the Curve menu collects the next clicks
+        window->findChild<QAction*>(QStringLiteral("actionNew_bezier"))->trigger();
+        QCOMPARE(window->document().curveCount(), 2);
+        QTest::mouseClick(viewport(), Qt::LeftButton, {}, toViewport(*window, Vec3(0, 0, 0)));
+        QTest::mouseClick(viewport(), Qt::LeftButton, {}, toViewport(*window, Vec3(3, 2, 0)));
+        QCOMPARE(int(curve(1).spec.points.size()), 4);  // anchor, two controls, anchor
+        QVERIFY(window->document().solved(curve(1).id));
+    }
+
+    void tensionThroughThePropertiesPanelIsOneStepPerDrag()
+    {
+        open(QStringLiteral("cardinal-tension.curves"));
+        window->selection().setCurrentCurve(curve(1).id);
+        QSlider* slider = window->propertiesPanel()->tensionSlider();
+        QVERIFY(slider->isEnabled());
+        slider->setSliderDown(true);
+        for (int v = 5; v <= 60; v += 5)
+            slider->setValue(v);
+        slider->setSliderDown(false);
+        QCOMPARE(curve(1).spec.tension, 0.6);
+        QCOMPARE(window->document().undoStack().count(), 1);
+        QCOMPARE(window->document().undoStack().text(0), QStringLiteral("Set tension to 0.60"));
+        QDoubleSpinBox* spin = window->propertiesPanel()->tensionSpin();
+        QCOMPARE(spin->value(), 0.6);
+        spin->setValue(-0.25);
+        QCOMPARE(curve(1).spec.tension, -0.25);
+        QCOMPARE(window->document().undoStack().count(), 2);
+    }
+
+    void editingAPointInTheTable()
+    {
+        open(QStringLiteral("chapter-function-spline.curves"));
+        QTableView* table = window->pointsPanel()->table();
+        const QModelIndex cell = table->model()->index(1, 1);
+        table->setCurrentIndex(cell);
+        table->edit(cell);
+        auto* editor = table->findChild<QDoubleSpinBox*>();
+        QVERIFY(editor);
+        editor->selectAll();
+        QTest::keyClicks(editor, QStringLiteral("3.5"));
+        QTest::keyClick(editor, Qt::Key_Return);  // the delegate commits from the event loop
+        QTRY_COMPARE(curve(0).spec.points[1].y(), 3.5);
+        QCOMPARE(window->document().undoStack().count(), 1);
+        // and the table follows the canvas selection
+        window->selection().selectPoints({2});
+        QCOMPARE(table->selectionModel()->selectedRows().size(), 1);
+        QCOMPARE(table->selectionModel()->selectedRows().front().row(), 2);
+    }
+
+    void closingWithChangesAsksAndRespectsTheAnswer()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("pebble.curves"));
+        QVERIFY(QFile::copy(examples + QStringLiteral("closed-natural.curves"), path));
+        QVERIFY(window->openFile(path));
+        window->editor().movePoints(curve(0).id, {0}, {Vec3(1, 1, 0)}, 0);
+        answerNextMessageBox(QMessageBox::Cancel);
+        QVERIFY(!window->close());
+        QVERIFY(window->isVisible());
+        answerNextMessageBox(QMessageBox::Save);
+        QVERIFY(window->close());
+        const auto saved = io::loadProject(path);
+        QCOMPARE(std::get<io::LoadedProject>(saved).project.curves.front().spec.points[0], Vec3(1, 1, 0));
+    }
+
+    void discardingClosesWithoutSaving()
+    {
+        open(QStringLiteral("closed-natural.curves"));
+        window->editor().movePoints(curve(0).id, {0}, {Vec3(5, 5, 0)}, 0);
+        answerNextMessageBox(QMessageBox::Discard);
+        QVERIFY(window->close());
+    }
+
+    void aBadFileShowsItsMessageAndKeepsTheDocument()
+    {
+        open(QStringLiteral("closed-natural.curves"));
+        const model::Project before = window->document().project();
+        const QString bad = curves::test::badFilePath(QStringLiteral("string-coordinate.curves"));
+        QString shown;
+        answerNextMessageBox(QMessageBox::Ok, &shown);
+        QVERIFY(!window->openFile(bad));
+        QCOMPARE(shown, bad + QStringLiteral(": curves[1].points[1][1]: expected a finite number, got \"abc\""));
+        QVERIFY(window->document().project() == before);
+        QVERIFY(window->windowTitle().startsWith(QStringLiteral("closed-natural.curves")));
+    }
+
+    void anUnsolvableCurveIsExplainedInTheStatusBarAndProperties()
+    {
+        open(QStringLiteral("chapter-function-spline.curves"));
+        window->editor().movePoints(curve(0).id, {2}, {Vec3(1, 0, 0)}, 0);
+        auto* status = window->findChild<QLabel*>(QStringLiteral("statusDiagnostics"));
+        QCOMPARE(status->text(), QStringLiteral("Clamped spline cannot be drawn: points[2]: x must increase (x[1] = 2, x[2] = 1)"));
+        QVERIFY(window->propertiesPanel()->diagnostics()->text().contains(QStringLiteral("x must increase")));
+    }
+
+    void theEquationsPanelShowsTheChaptersSystem()
+    {
+        open(QStringLiteral("chapter-function-spline.curves"));
+        QTest::qWait(80);  // the panel refreshes from a short timer
+        const QString html = window->equationsPanel()->browser()->toHtml();
+        QVERIFY(html.contains(QStringLiteral("C1 at x = 2")));
+        QVERIFY(html.contains(QStringLiteral("slope at x = 8")));
+        QVERIFY(html.contains(QStringLiteral("-1.039474")));  // c0 = -79/76
+        window->equationsPanel()->formBox()->setCurrentIndex(1);
+        emit window->equationsPanel()->formBox()->activated(1);
+        const QString parameterized = window->equationsPanel()->browser()->toHtml();
+        QVERIFY(parameterized.contains(QStringLiteral("-4.157895")));  // c0 = -79/19
+        // it follows an edit
+        window->editor().setPointCoordinates(curve(0).id, 3, Vec3(8, 1, 0));
+        QTest::qWait(80);
+        QVERIFY(!window->equationsPanel()->browser()->toHtml().contains(QStringLiteral("-4.157895")));
+    }
+
+    void zoomKeepsThePointUnderTheCursorAndFitShowsAll()
+    {
+        open(QStringLiteral("bspline-outline.curves"));
+        view::CurveView* canvas = window->canvas();
+        // the view scrolls by whole pixels, so each zoom keeps the point within a pixel or two
+        const QPoint cursor(200, 150);
+        QPointF scenePoint = canvas->mapToScene(cursor);
+        canvas->zoomAt(cursor, 1.7);
+        QVERIFY((canvas->mapFromScene(scenePoint) - cursor).manhattanLength() <= 2);
+        scenePoint = canvas->mapToScene(cursor);
+        QWheelEvent wheel(QPointF(cursor), QPointF(canvas->viewport()->mapToGlobal(cursor)), {}, QPoint(0, 240),
+                          Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(canvas->viewport(), &wheel);
+        QVERIFY((canvas->mapFromScene(scenePoint) - cursor).manhattanLength() <= 2);
+        action("actionZoomToFit")->trigger();
+        const QRectF visible = canvas->mapToScene(canvas->viewport()->rect()).boundingRect();
+        QVERIFY(visible.contains(window->scene()->contentRect()));
+        action("actionActualSize")->trigger();
+        QVERIFY(std::abs(canvas->zoom() - canvas->logicalDpiX() / 25.4) < 1e-9);
+    }
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "tst_main_window.moc"
