@@ -76,7 +76,13 @@ MainWindow::MainWindow(QWidget* parent)
     newDocument();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // the docks, the canvas and the scene read the document and the selection, which are members
+    // and so die before QWidget's destructor would delete these children: delete them first
+    qDeleteAll(findChildren<QWidget*>(Qt::FindDirectChildrenOnly));
+    delete m_scene;
+}
 
 void MainWindow::buildDocks()
 {

@@ -3,13 +3,17 @@
 // polyline), optionally its control polygon and curvature comb. A curve that cannot be solved is
 // drawn as a dashed red control polygon. The path is kept in chunks of segments, so a local edit
 // rebuilds only the chunks it touched and paint() draws only the chunks it is asked to.
-// paint() only paints: every geometry computation happens in refresh().
+// Level of detail: where a chunk's segments are only a few pixels long on screen, it is drawn
+// from its exact flattening to 0.2 pixel, cached for the zoom (the same pixels, without Qt
+// flattening tens of thousands of cubics for every repaint). paint() only paints: every geometry
+// computation happens in refresh() and setPixelSize().
 
 #include "model/document.h"
 #include "view/scene_coordinates.h"
 
 #include <QGraphicsItem>
 #include <QPainterPath>
+#include <QPolygonF>
 
 namespace curves::view {
 
@@ -26,20 +30,26 @@ public:
     void setShowControlPolygon(bool show);
     void setShowComb(bool show);
     void setCurrent(bool current);
+    void setPixelSize(double sceneUnitsPerPixel);  // the view's zoom, for bounds that hold the stroke
 
     [[nodiscard]] QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
-    static constexpr int segmentsPerChunk = 256;
+    static constexpr int segmentsPerChunk = 64;  // small: a local edit repaints little
 
 private:
     struct Chunk {
-        QPainterPath path;
-        QRectF bounds;
+        QPainterPath path;  // built only when the chunk is drawn as a path
+        QRectF bounds;      // of the control points: holds the curve
+        int segments = 0;
+        QPolygonF detail;  // the flattening drawn at this zoom, or empty to draw the path
     };
+    void updateDetail(Chunk& chunk, int firstSegment) const;
+    void buildPath(Chunk& chunk, int firstSegment) const;
     void rebuildChunk(std::size_t chunk);
     void rebuildComb();
-    void updateBounds();
+    void updateBounds(bool repaint);
+    [[nodiscard]] double strokePadding() const;
 
     const model::Document& m_document;
     model::CurveId m_id;
@@ -51,6 +61,7 @@ private:
     bool m_showPolygon = false;
     bool m_showComb = false;
     bool m_current = false;
+    double m_pixel = 1.0;
 };
 
 }  // namespace curves::view

@@ -38,15 +38,16 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
         if (auto it = m_items.find(id); it != m_items.end())
             it->second->refresh(first, count);
     });
-    auto pointsChanged = [this](model::CurveId id) {
-        if (auto it = m_items.find(id); it != m_items.end())
-            it->second->refreshControlPolygon();
+    connect(&document, &Document::pointsChanged, this, [this](model::CurveId id, int first, int last) {
+        if (id == m_handles->curve())
+            m_handles->refreshPoints(first, last);  // only the moved handles repaint
+    });
+    auto countChanged = [this](model::CurveId id) {
         if (id == m_handles->curve())
             m_handles->refresh();
     };
-    connect(&document, &Document::pointsChanged, this, pointsChanged);
-    connect(&document, &Document::pointsInserted, this, pointsChanged);
-    connect(&document, &Document::pointsRemoved, this, pointsChanged);
+    connect(&document, &Document::pointsInserted, this, countChanged);
+    connect(&document, &Document::pointsRemoved, this, countChanged);
     connect(&document, &Document::curveChanged, this, [this](model::CurveId id, model::CurveChanges) {
         if (auto it = m_items.find(id); it != m_items.end()) {
             it->second->setVisible(m_document.curve(id)->visible);
@@ -81,6 +82,7 @@ void CurveScene::addItem(model::CurveId id)
     item->setShowComb(m_showComb);
     item->setVisible(m_document.curve(id)->visible);
     item->setCurrent(id == m_selection.currentCurve());
+    item->setPixelSize(m_pixel);
     QGraphicsScene::addItem(item);
     m_items.emplace(id, item);
 }
@@ -109,6 +111,8 @@ void CurveScene::setPixelSize(double sceneUnitsPerPixel)
 {
     m_pixel = sceneUnitsPerPixel;
     m_handles->setPixelSize(sceneUnitsPerPixel);
+    for (auto& [id, item] : m_items)
+        item->setPixelSize(sceneUnitsPerPixel);
 }
 
 void CurveScene::setShowControlPolygon(bool show)

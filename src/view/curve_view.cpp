@@ -226,9 +226,10 @@ void CurveView::drawBackground(QPainter* painter, const QRectF& rect)
         return;
     const double minor = gridStep();
     const double major = minor * 5.0 * (std::fmod(std::log10(minor) + 12.0, 1.0) > 0.5 ? 2.0 : 2.0);
-    const double pixel = 1.0 / zoom();
     auto lines = [&](double step, const QColor& color) {
-        painter->setPen(QPen(color, pixel));
+        QPen pen(color, 1.0);
+        pen.setCosmetic(true);
+        painter->setPen(pen);
         QVector<QLineF> v;
         for (double x = std::floor(rect.left() / step) * step; x <= rect.right(); x += step)
             v.append(QLineF(x, rect.top(), x, rect.bottom()));
@@ -239,7 +240,9 @@ void CurveView::drawBackground(QPainter* painter, const QRectF& rect)
     painter->setRenderHint(QPainter::Antialiasing, false);
     lines(minor, QColor(238, 238, 242));
     lines(major, QColor(210, 212, 222));
-    painter->setPen(QPen(QColor(150, 150, 170), 1.5 * pixel));  // the axes
+    QPen axes(QColor(150, 150, 170), 1.5);
+    axes.setCosmetic(true);
+    painter->setPen(axes);
     painter->drawLine(QLineF(0, rect.top(), 0, rect.bottom()));
     painter->drawLine(QLineF(rect.left(), 0, rect.right(), 0));
 }

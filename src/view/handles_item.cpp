@@ -54,7 +54,7 @@ void HandlesItem::setPixelSize(double sceneUnitsPerPixel)
     if (sceneUnitsPerPixel == m_pixel)
         return;
     m_pixel = sceneUnitsPerPixel;
-    refresh();
+    refresh();  // the bounds hold the markers, whose size is fixed in pixels
 }
 
 void HandlesItem::setHovered(std::optional<HandleRef> handle)
@@ -65,23 +65,40 @@ void HandlesItem::setHovered(std::optional<HandleRef> handle)
     update();
 }
 
+QRectF HandlesItem::markerRect(const QPointF& at) const
+{
+    const double r = 2.0 * hitPixels * m_pixel;
+    return {at.x() - r, at.y() - r, 2 * r, 2 * r};
+}
+
+void HandlesItem::cache(std::size_t first, std::size_t last)
+{
+    const model::CurveData* c = data();
+    const auto& points = c->spec.points;
+    const bool hermite = c->spec.kind == CurveKind::Hermite;
+    for (std::size_t i = first; i <= last && i < points.size(); ++i) {
+        m_points[i] = toScene(points[i]);
+        m_knobs[i] = hermite && i < c->spec.tangents.size() ? tangentKnob(points[i], c->spec.tangents[i]) : m_points[i];
+    }
+}
+
 void HandlesItem::refresh()
 {
-    QRectF r;
     const model::CurveData* c = data();
-    if (c && !c->spec.points.empty()) {
+    const std::size_t n = c ? c->spec.points.size() : 0;
+    m_points.assign(n, QPointF());
+    m_knobs.assign(n, QPointF());
+    QRectF r;
+    if (n > 0) {
+        cache(0, n - 1);
         double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-        auto include = [&](const QPointF& q) {
-            x0 = std::min(x0, q.x());
-            y0 = std::min(y0, q.y());
-            x1 = std::max(x1, q.x());
-            y1 = std::max(y1, q.y());
-        };
-        for (const engine::Vec3& p : c->spec.points)
-            include(toScene(p));
-        if (c->spec.kind == CurveKind::Hermite)
-            for (std::size_t i = 0; i < c->spec.tangents.size() && i < c->spec.points.size(); ++i)
-                include(tangentKnob(c->spec.points[i], c->spec.tangents[i]));
+        for (std::size_t i = 0; i < n; ++i)
+            for (const QPointF& q : {m_points[i], m_knobs[i]}) {
+                x0 = std::min(x0, q.x());
+                y0 = std::min(y0, q.y());
+                x1 = std::max(x1, q.x());
+                y1 = std::max(y1, q.y());
+            }
         const double pad = 2 * hitPixels * m_pixel;
         r = QRectF(QPointF(x0, y0), QPointF(x1, y1)).adjusted(-pad, -pad, pad, pad);
     }
@@ -90,6 +107,29 @@ void HandlesItem::refresh()
         m_bounds = r;
     }
     update();
+}
+
+void HandlesItem::refreshPoints(int first, int last)
+{
+    const model::CurveData* c = data();
+    const int n = c ? int(c->spec.points.size()) : 0;
+    if (n != int(m_points.size()) || c->spec.closed) {  // closed curves wrap: simply repaint all
+        refresh();
+        return;
+    }
+    // the handle lines reach the neighbours (Bézier controls to their anchors)
+    const int lo = std::max(0, first - 2), hi = std::min(n - 1, last + 2);
+    QRectF dirty;
+    for (int i = lo; i <= hi; ++i)
+        dirty = dirty.united(markerRect(m_points[std::size_t(i)])).united(markerRect(m_knobs[std::size_t(i)]));
+    cache(std::size_t(lo), std::size_t(hi));
+    for (int i = lo; i <= hi; ++i)
+        dirty = dirty.united(markerRect(m_points[std::size_t(i)])).united(markerRect(m_knobs[std::size_t(i)]));
+    if (!m_bounds.contains(dirty)) {
+        refresh();
+        return;
+    }
+    update(dirty);
 }
 
 QRectF HandlesItem::boundingRect() const
@@ -150,16 +190,18 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
         if (exposed.contains(toScene(points[i])))
             visible.push_back(int(i));
     painter->setRenderHint(QPainter::Antialiasing);
-    if (int(visible.size()) > denseThreshold) {
-        painter->setPen(QPen(pointColor, 2 * pixel, Qt::SolidLine, Qt::RoundCap));
-        QList<QPointF> dots;
-        for (int i : visible)
-            dots.append(toScene(points[std::size_t(i)]));
-        painter->drawPoints(dots.constData(), int(dots.size()));
-        return;
-    }
+    // every pen here is cosmetic (its width in pixels): handles have a screen size, and cosmetic
+    // strokes are many times cheaper to draw
+    auto pen = [](const QColor& color, double widthPixels) {
+        QPen p(color, widthPixels, Qt::SolidLine, Qt::RoundCap);
+        p.setCosmetic(true);
+        return p;
+    };
+    if (int(visible.size()) > denseThreshold)
+        return;  // too dense to see or grab: they appear as the zoom makes them usable
+
     // handle lines: Bézier controls to their anchors, Hermite knobs to their points
-    painter->setPen(QPen(controlColor, pixel));
+    painter->setPen(pen(controlColor, 1.0));
     if (spec.kind == CurveKind::Bezier) {
         for (int i : visible)
             if (i % 3 != 0) {
@@ -178,7 +220,7 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
         const bool selected = m_selection.isSelected(i);
         const bool hovered = m_hovered && m_hovered->kind == HandleRef::Kind::Point && m_hovered->index == i;
         const double size = hovered ? r * 1.35 : r;
-        painter->setPen(QPen(hovered ? hoverColor : (editable ? pointColor : QColor(150, 150, 150)), 1.2 * pixel));
+        painter->setPen(pen(hovered ? hoverColor : (editable ? pointColor : QColor(150, 150, 150)), 1.2));
         painter->setBrush(selected ? selectedColor : QColor(255, 255, 255));
         if (isBezierControl(spec, std::size_t(i)))
             painter->drawEllipse(q, size * 0.85, size * 0.85);
@@ -186,7 +228,7 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
             painter->drawRect(QRectF(q.x() - size, q.y() - size, 2 * size, 2 * size));
         if (spec.kind == CurveKind::Hermite && std::size_t(i) < spec.tangents.size()) {
             const bool knobHovered = m_hovered && m_hovered->kind == HandleRef::Kind::Tangent && m_hovered->index == i;
-            painter->setPen(QPen(knobHovered ? hoverColor : controlColor, 1.2 * pixel));
+            painter->setPen(pen(knobHovered ? hoverColor : controlColor, 1.2));
             painter->setBrush(QColor(255, 255, 255));
             const double k = knobHovered ? r * 1.2 : r * 0.85;
             painter->drawEllipse(tangentKnob(points[std::size_t(i)], spec.tangents[std::size_t(i)]), k, k);

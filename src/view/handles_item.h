@@ -2,8 +2,8 @@
 // The handles of the current curve: one marker per control point (constant screen size at any
 // zoom), the two control handles of each Bézier anchor and the tangent handles of Hermite points,
 // drawn as lines from their point. One item paints and hit-tests them all, so a curve of 100,000
-// points costs no 100,000 items; only markers inside the exposed rectangle are drawn, and when
-// they would be too dense to use they are drawn as dots.
+// points costs no 100,000 items; only markers inside the exposed rectangle are drawn, and none
+// while more than denseThreshold would crowd the view (zooming in brings them back).
 
 #include "model/document.h"
 #include "model/selection.h"
@@ -28,7 +28,8 @@ public:
     [[nodiscard]] int type() const override { return HandlesItemType; }
     void setCurve(model::CurveId id);
     [[nodiscard]] model::CurveId curve() const noexcept { return m_curve; }
-    void refresh();  // points moved, inserted or removed
+    void refresh();                            // the whole point list changed
+    void refreshPoints(int first, int last);   // points [first, last] moved: repaint only them
     void setPixelSize(double sceneUnitsPerPixel);
     void setHovered(std::optional<HandleRef> handle);
 
@@ -44,10 +45,14 @@ public:
 
     static constexpr double markerPixels = 4.5;  // half the side of a point marker
     static constexpr double hitPixels = 7.0;
-    static constexpr int denseThreshold = 4000;  // more visible handles than this are drawn as dots
+    static constexpr int denseThreshold = 4000;  // more visible handles than this are not drawn
 
 private:
     [[nodiscard]] const model::CurveData* data() const;
+    // Where each handle was last drawn (scene), so a move repaints where it was and where it is.
+    void cache(std::size_t first, std::size_t last);
+    [[nodiscard]] QRectF markerRect(const QPointF& at) const;
+    std::vector<QPointF> m_points, m_knobs;
 
     const model::Document& m_document;
     const model::Selection& m_selection;

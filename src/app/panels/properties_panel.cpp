@@ -46,7 +46,7 @@ PropertiesPanel::PropertiesPanel(model::Document& document, model::Editor& edito
     build();
     m_readoutTimer = new QTimer(this);
     m_readoutTimer->setSingleShot(true);
-    m_readoutTimer->setInterval(60);
+    m_readoutTimer->setInterval(200);  // arc length and bounds are O(n): not while a drag goes on
     connect(m_readoutTimer, &QTimer::timeout, this, &PropertiesPanel::refreshReadouts);
     auto mine = [this](model::CurveId id) {
         if (id == m_selection.currentCurve())
