@@ -35,7 +35,8 @@ void MainWindow::adopt(model::Project project, const QString& path, const QStrin
     updateTitle();
     updateStatus();
     updateActions();
-    // fit once the window has its size
+    // fit, and keep fitting while the window and its docks settle
+    m_view->fitUntilUserNavigates();
     QTimer::singleShot(0, m_view, &view::CurveView::zoomToFit);
     if (!warnings.isEmpty())
         statusBar()->showMessage(warnings.join(QStringLiteral("; ")), 8000);

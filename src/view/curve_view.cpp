@@ -102,8 +102,15 @@ void CurveView::applyZoom(double pixelsPerUnit, const QPointF& keepScenePoint, c
     zoomChangedInternally();
 }
 
+void CurveView::fitUntilUserNavigates()
+{
+    zoomToFit();
+    m_autoFit = true;
+}
+
 void CurveView::zoomAt(const QPoint& viewportPos, double factor)
 {
+    m_autoFit = false;
     applyZoom(zoom() * factor, mapToScene(viewportPos), viewportPos);
 }
 
@@ -141,6 +148,7 @@ void CurveView::zoomToFit()
 
 void CurveView::actualSize()
 {
+    m_autoFit = false;
     const QPoint centre = viewport()->rect().center();
     applyZoom(actualSizeZoom(), mapToScene(centre), centre);
 }
@@ -157,6 +165,7 @@ void CurveView::mousePressEvent(QMouseEvent* event)
 {
     if (event->button() == Qt::MiddleButton || (event->button() == Qt::LeftButton && m_spaceHeld)) {
         m_panning = true;
+        m_autoFit = false;
         m_panFrom = event->position().toPoint();
         viewport()->setCursor(Qt::ClosedHandCursor);
         event->accept();
@@ -216,7 +225,10 @@ void CurveView::keyReleaseEvent(QKeyEvent* event)
 void CurveView::resizeEvent(QResizeEvent* event)
 {
     QGraphicsView::resizeEvent(event);
-    updateSceneRect();
+    if (m_autoFit)
+        zoomToFit();
+    else
+        updateSceneRect();
 }
 
 void CurveView::drawBackground(QPainter* painter, const QRectF& rect)

@@ -27,6 +27,9 @@ public:
     [[nodiscard]] double actualSizeZoom() const;  // the zoom at which the drawing shows at true size
     [[nodiscard]] double zoomPercent() const { return 100.0 * zoom() / actualSizeZoom(); }
     void zoomAt(const QPoint& viewportPos, double factor);
+    // Fit now, and again whenever the view is resized, until the user zooms or pans (a document
+    // just opened fits the window however the docks settle).
+    void fitUntilUserNavigates();
 
 public slots:
     void zoomIn();
@@ -59,6 +62,7 @@ private:
     bool m_showGrid = true;
     bool m_spaceHeld = false;
     bool m_panning = false;
+    bool m_autoFit = false;
     QPoint m_panFrom;
 };
 
