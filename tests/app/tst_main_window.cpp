@@ -21,6 +21,7 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QSlider>
 #include <QStandardPaths>
 #include <QTableView>
@@ -289,6 +290,40 @@ private slots:
         window->editor().setPointCoordinates(curve(0).id, 3, Vec3(8, 1, 0));
         QTest::qWait(80);
         QVERIFY(!window->equationsPanel()->browser()->toHtml().contains(QStringLiteral("-4.157895")));
+    }
+
+    void droppingAProjectFileOpensIt()
+    {
+        QMimeData mime;
+        mime.setUrls({QUrl::fromLocalFile(examples + QStringLiteral("bspline-outline.curves"))});
+        QDragEnterEvent enter(QPoint(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(window.get(), &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(100, 100), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(window.get(), &drop);
+        QCOMPARE(window->document().curveCount(), 1);
+        QCOMPARE(curve(0).name, QStringLiteral("Star"));
+        QVERIFY(window->windowTitle().startsWith(QStringLiteral("bspline-outline.curves")));
+        QMimeData text;
+        text.setUrls({QUrl::fromLocalFile(QStringLiteral("/tmp/picture.png"))});
+        QDragEnterEvent refused(QPoint(100, 100), Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
+        refused.setAccepted(false);
+        QApplication::sendEvent(window.get(), &refused);
+        QVERIFY(!refused.isAccepted());
+    }
+
+    void aLockedCurveCannotBeDraggedButAHiddenOneIsNotHit()
+    {
+        open(QStringLiteral("chapter-catmull-rom.curves"));
+        window->editor().setLocked(curve(0).id, true);
+        const Vec3 start = curve(0).spec.points[1];
+        const QPoint from = toViewport(*window, start);
+        drag(viewport(), from, from + QPoint(40, 40));
+        QCOMPARE(curve(0).spec.points[1], start);
+        QCOMPARE(window->document().undoStack().count(), 1);  // only the lock
+        window->editor().setVisible(curve(0).id, false);
+        const Vec3 on = window->document().solved(curve(0).id)->point(1, 0.5);
+        QVERIFY(!window->scene()->curveAt(window->canvas()->mapToScene(toViewport(*window, on))));
     }
 
     void zoomKeepsThePointUnderTheCursorAndFitShowsAll()
