@@ -7,6 +7,7 @@ target_compile_definitions(curves_cli PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_T
 
 add_library(curves_app STATIC
     dialogs.cpp
+    export_dialog.cpp
     main_window.cpp
     main_window_files.cpp
     main_window_menus.cpp

@@ -1,8 +1,8 @@
 #include "app/cli.h"
 
+#include "io/exporter.h"
 #include "io/project_file.h"
 #include "io/sample_csv.h"
-#include "io/svg_writer.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -26,7 +26,14 @@ void say(QIODevice& err, const QString& message)
 struct Options {
     QCommandLineOption sample{QStringLiteral("sample"),
                               tr("Write N samples per segment of every curve as CSV to standard output."), tr("N")};
-    QCommandLineOption exportTo{QStringLiteral("export"), tr("Export the drawing to OUT (.svg)."), tr("OUT")};
+    QCommandLineOption exportTo{QStringLiteral("export"), tr("Export the drawing to OUT (.svg, .pdf, .png or .dxf)."), tr("OUT")};
+    QCommandLineOption page{QStringLiteral("page"),
+                            tr("PDF page: A4, A3, Letter, or fit (a page the size of the drawing; the default)."), tr("PAGE")};
+    QCommandLineOption landscape{QStringLiteral("landscape"), tr("PDF: turn the page to landscape.")};
+    QCommandLineOption fitToPage{QStringLiteral("fit-to-page"), tr("PDF: scale the drawing to the page instead of 1:1.")};
+    QCommandLineOption dpi{QStringLiteral("dpi"), tr("PNG resolution in dots per inch (default 300)."), tr("N")};
+    QCommandLineOption curves{QStringLiteral("curves"), tr("Which curves to export: visible (the default) or all."), tr("WHICH")};
+    QCommandLineOption controlPoints{QStringLiteral("control-points"), tr("Also draw the control points and polygons.")};
     QCommandLineOption help{{QStringLiteral("h"), QStringLiteral("help")}, tr("Show this help.")};
     QCommandLineOption version{{QStringLiteral("v"), QStringLiteral("version")}, tr("Show the version.")};
 
@@ -34,10 +41,44 @@ struct Options {
     {
         p.setApplicationDescription(tr("Curve Designer: design spline curves by hand.\n"
                                        "Without options it opens FILE in the designer."));
-        p.addOptions({sample, exportTo, help, version});
+        p.addOptions({sample, exportTo, page, landscape, fitToPage, dpi, curves, controlPoints, help, version});
         p.addPositionalArgument(QStringLiteral("FILE"), tr("A Curve Designer project (.curves)."));
     }
 };
+
+// The export options the command line asks for, or the message that says which is wrong.
+std::variant<io::ExportOptions, QString> exportOptions(const QCommandLineParser& parser, const Options& o)
+{
+    io::ExportOptions options;
+    if (parser.isSet(o.page)) {
+        const QString page = parser.value(o.page).toLower();
+        if (page == QLatin1String("a4"))
+            options.page = io::ExportOptions::Page::A4;
+        else if (page == QLatin1String("a3"))
+            options.page = io::ExportOptions::Page::A3;
+        else if (page == QLatin1String("letter"))
+            options.page = io::ExportOptions::Page::Letter;
+        else if (page != QLatin1String("fit"))
+            return tr("--page: expected A4, A3, Letter or fit, got \"%1\"").arg(parser.value(o.page));
+    }
+    options.landscape = parser.isSet(o.landscape);
+    options.fitToPage = parser.isSet(o.fitToPage);
+    if (parser.isSet(o.dpi)) {
+        bool ok = false;
+        options.dpi = parser.value(o.dpi).toDouble(&ok);
+        if (!ok || !(options.dpi >= 1 && options.dpi <= 10000))
+            return tr("--dpi: expected a number from 1 to 10000, got \"%1\"").arg(parser.value(o.dpi));
+    }
+    if (parser.isSet(o.curves)) {
+        const QString which = parser.value(o.curves).toLower();
+        if (which == QLatin1String("all"))
+            options.curves = io::ExportOptions::Curves::All;
+        else if (which != QLatin1String("visible"))
+            return tr("--curves: expected visible or all, got \"%1\"").arg(parser.value(o.curves));
+    }
+    options.controlPoints = parser.isSet(o.controlPoints);
+    return options;
+}
 
 std::optional<io::LoadedProject> loadForCli(const QString& path, QIODevice& err)
 {
@@ -74,11 +115,11 @@ int sample(const QString& countText, const QString& path, QIODevice& out, QIODev
     return Success;
 }
 
-int exportDrawing(const QString& target, const QString& path, QIODevice& err)
+int exportDrawing(const QString& target, const QString& path, const io::ExportOptions& options, QIODevice& err)
 {
-    const QString suffix = QFileInfo(target).suffix().toLower();
-    if (suffix != QStringLiteral("svg")) {
-        say(err, tr("%1: cannot export to \"%2\" files; supported: .svg").arg(target, suffix));
+    if (!io::exportFormatFor(target)) {
+        say(err, tr("%1: cannot export to \"%2\" files; supported: .svg, .pdf, .png, .dxf")
+                     .arg(target, QFileInfo(target).suffix()));
         return InvalidInput;
     }
     const auto project = loadForCli(path, err);
@@ -86,7 +127,7 @@ int exportDrawing(const QString& target, const QString& path, QIODevice& err)
         return InvalidInput;
     for (const QString& w : project->warnings)
         say(err, tr("warning: %1").arg(w));
-    if (auto e = io::writeFileAtomically(target, io::svgDocument(project->project))) {
+    if (auto e = io::exportDrawing(project->project, target, options)) {
         say(err, e->text());
         return InvalidInput;
     }
@@ -94,6 +135,21 @@ int exportDrawing(const QString& target, const QString& path, QIODevice& err)
 }
 
 }  // namespace
+
+bool needsGuiApplication(const QStringList& arguments)
+{
+    for (int i = 1; i < arguments.size(); ++i) {
+        const QString& a = arguments[i];
+        QString target;
+        if (a == QLatin1String("--export") && i + 1 < arguments.size())
+            target = arguments[i + 1];
+        else if (a.startsWith(QLatin1String("--export=")))
+            target = a.mid(9);
+        if (const auto format = io::exportFormatFor(target))
+            return io::needsGui(*format);
+    }
+    return false;
+}
 
 bool isHeadless(const QStringList& arguments)
 {
@@ -135,8 +191,14 @@ int runCli(const QStringList& arguments, QIODevice& out, QIODevice& err)
     }
     if (sampling)
         return sample(parser.value(options.sample), files.front(), out, err);
-    if (exporting)
-        return exportDrawing(parser.value(options.exportTo), files.front(), err);
+    if (exporting) {
+        const auto exportOptions_ = exportOptions(parser, options);
+        if (const auto* message = std::get_if<QString>(&exportOptions_)) {
+            say(err, *message);
+            return InvalidInput;
+        }
+        return exportDrawing(parser.value(options.exportTo), files.front(), std::get<io::ExportOptions>(exportOptions_), err);
+    }
     say(err, tr("nothing to do: use --sample or --export, or run without options to open the designer"));
     return InvalidInput;
 }

@@ -1,6 +1,6 @@
 #pragma once
-// The headless command line: --sample, --export, --help, --version. Needs no display and no
-// QGuiApplication (the project file, CSV and SVG are all text).
+// The headless command line: --sample, --export (svg, pdf, png, dxf), --help, --version. Needs
+// no display: text formats run on a QCoreApplication, PDF and PNG on the offscreen platform.
 
 #include <QStringList>
 
@@ -15,6 +15,8 @@ enum ExitCode : int {
 
 // True if `arguments` ask for a headless action (so main() need not start the window).
 [[nodiscard]] bool isHeadless(const QStringList& arguments);
+// True if that action paints (PDF, PNG export): it needs a QGuiApplication, offscreen is enough.
+[[nodiscard]] bool needsGuiApplication(const QStringList& arguments);
 
 // Runs a headless action; arguments[0] is the program name. Output goes to `out` (stdout),
 // messages to `err` (stderr).

@@ -4,6 +4,7 @@
 #include "app/main_window.h"
 
 #include <QApplication>
+#include <QGuiApplication>
 #include <QFile>
 #include <QFileInfo>
 #include <QIcon>
@@ -17,11 +18,20 @@ int main(int argc, char* argv[])
     for (int i = 0; i < argc; ++i)
         arguments << QString::fromLocal8Bit(argv[i]);
     if (curves::app::isHeadless(arguments)) {
+        auto run = [&] {
+            QFile out, err;
+            if (!out.open(stdout, QIODevice::WriteOnly) || !err.open(stderr, QIODevice::WriteOnly))
+                return int(curves::app::InvalidInput);
+            return curves::app::runCli(arguments, out, err);
+        };
+        if (curves::app::needsGuiApplication(arguments)) {  // painting, but never a window
+            if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+                qputenv("QT_QPA_PLATFORM", "offscreen");
+            QGuiApplication app(argc, argv);
+            return run();
+        }
         QCoreApplication app(argc, argv);  // no display needed
-        QFile out, err;
-        if (!out.open(stdout, QIODevice::WriteOnly) || !err.open(stderr, QIODevice::WriteOnly))
-            return curves::app::InvalidInput;
-        return curves::app::runCli(arguments, out, err);
+        return run();
     }
     QApplication app(argc, argv);
     QApplication::setApplicationDisplayName(QStringLiteral("Curve Designer"));

@@ -2,9 +2,10 @@
 
 #include "app/main_window.h"
 
+#include "app/export_dialog.h"
 #include "app/print_drawing.h"
 #include "io/project_file.h"
-#include "io/svg_writer.h"
+#include "io/exporter.h"
 #include "ui_main_window.h"
 #include "view/curve_view.h"
 
@@ -15,6 +16,8 @@
 #include <QMessageBox>
 #include <QPrintDialog>
 #include <QPrintPreviewDialog>
+#include <QPrintPreviewWidget>
+#include <QToolBar>
 #include <QPrinter>
 #include <QSettings>
 #include <QStatusBar>
@@ -149,25 +152,40 @@ bool MainWindow::maybeSave()
 void MainWindow::exportDialog()
 {
     QSettings settings;
-    const QString base = m_path.isEmpty() ? QDir(settings.value(QStringLiteral("files/lastDirectory"), QDir::homePath()).toString()).filePath(tr("drawing"))
-                                          : QFileInfo(m_path).absolutePath() + QLatin1Char('/') + QFileInfo(m_path).completeBaseName();
-    QString path = QFileDialog::getSaveFileName(this, tr("Export Drawing"), base + QStringLiteral(".svg"), tr("SVG drawings (*.svg)"));
-    if (path.isEmpty())
+    const QString dir = settings.value(QStringLiteral("files/lastDirectory"), QDir::homePath()).toString();
+    const QString base = m_path.isEmpty() ? QDir(dir).filePath(m_untitledName.isEmpty() ? tr("drawing") : QFileInfo(m_untitledName).completeBaseName())
+                                          : m_path;
+    ExportDialog dialog(m_document, m_selection->currentCurve(), base, this);
+    if (dialog.exec() != QDialog::Accepted)
         return;
-    if (QFileInfo(path).suffix().isEmpty())
-        path += QStringLiteral(".svg");
-    if (auto e = io::writeFileAtomically(path, io::svgDocument(m_document.project())))
+    if (auto e = io::exportDrawing(m_document.project(), dialog.path(), dialog.options()))
         QMessageBox::warning(this, tr("Cannot export"), e->text());
     else
-        statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(path).fileName()), 4000);
+        statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(dialog.path()).fileName()), 4000);
 }
 
 void MainWindow::printPreview()
 {
     QPrinter printer(QPrinter::HighResolution);
     QPrintPreviewDialog preview(&printer, this);
+    preview.setObjectName(QStringLiteral("printPreview"));
+    QSettings settings;
+    bool fit = settings.value(QStringLiteral("print/fitToPage"), false).toBool();
+    // true scale unless asked: a toggle on the preview's own toolbar
+    if (auto* toolbar = preview.findChild<QToolBar*>()) {
+        QAction* fitAction = toolbar->addAction(tr("Fit to Page"));
+        fitAction->setCheckable(true);
+        fitAction->setChecked(fit);
+        fitAction->setToolTip(tr("Scale the drawing to the page instead of printing it at true size (1:1)"));
+        connect(fitAction, &QAction::toggled, &preview, [&fit, &preview](bool on) {
+            fit = on;
+            QSettings().setValue(QStringLiteral("print/fitToPage"), on);
+            if (auto* widget = preview.findChild<QPrintPreviewWidget*>())
+                widget->updatePreview();
+        });
+    }
     connect(&preview, &QPrintPreviewDialog::paintRequested, this,
-            [this](QPrinter* p) { printDrawing(*p, m_document.project(), QFileInfo(m_path).fileName()); });
+            [this, &fit](QPrinter* p) { printDrawing(*p, m_document.project(), QFileInfo(m_path).fileName(), fit); });
     preview.exec();
 }
 
@@ -176,7 +194,8 @@ void MainWindow::print()
     QPrinter printer(QPrinter::HighResolution);
     QPrintDialog dialog(&printer, this);
     if (dialog.exec() == QDialog::Accepted)
-        printDrawing(printer, m_document.project(), QFileInfo(m_path).fileName());
+        printDrawing(printer, m_document.project(), QFileInfo(m_path).fileName(),
+                     QSettings().value(QStringLiteral("print/fitToPage"), false).toBool());
 }
 
 void MainWindow::addRecentFile(const QString& path)

@@ -1,5 +1,9 @@
 # File formats: the project file (read, write, atomic save), CSV sampling and exporters.
 add_library(curves_io STATIC
+    drawing.cpp
+    dxf_writer.cpp
+    exporter.cpp
+    painted_drawing.cpp
     project_file.cpp
     project_reader.cpp
     project_writer.cpp
@@ -8,5 +12,7 @@ add_library(curves_io STATIC
 )
 add_library(curves::io ALIAS curves_io)
 target_include_directories(curves_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(curves_io PUBLIC curves::model PRIVATE curves_warnings)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)  # Debian: libdxflib-dev
+target_link_libraries(curves_io PUBLIC curves::model PRIVATE PkgConfig::DXFLIB curves_warnings)
 target_compile_definitions(curves_io PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)

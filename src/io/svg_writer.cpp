@@ -1,9 +1,8 @@
 #include "io/svg_writer.h"
 
-#include "engine/analysis.h"
 #include "io/project_writer.h"
 
-#include <algorithm>
+#include <cmath>
 
 namespace curves::io {
 
@@ -30,7 +29,6 @@ QByteArray elementId(std::size_t index, const QString& name)
         slug += c.isLetterOrNumber() && c.unicode() < 128 ? char(c.toLower().unicode()) : '-';
     while (slug.contains("--"))
         slug.replace("--", "-");
-    slug = slug.trimmed();
     if (slug.startsWith('-'))
         slug.remove(0, 1);
     if (slug.endsWith('-'))
@@ -38,59 +36,55 @@ QByteArray elementId(std::size_t index, const QString& name)
     return slug.isEmpty() ? id : id + '-' + slug;
 }
 
-QByteArray pathData(const engine::PiecewiseCurve& curve)
+QByteArray pathData(const DrawnCurve& c)
 {
-    const auto& pieces = curve.bezier();
-    QByteArray d = "M " + xy(pieces.front().p0);
-    for (const engine::CubicBezier& z : pieces)
+    QByteArray d = "M " + xy(c.pieces.front().p0);
+    for (const engine::CubicBezier& z : c.pieces)
         d += " C " + xy(z.c1) + ' ' + xy(z.c2) + ' ' + xy(z.p3);
-    if (curve.closed())
+    if (c.closed)
         d += " Z";
     return d;
 }
 
 }  // namespace
 
-QByteArray svgDocument(const model::Project& project, const SvgOptions& options)
+QByteArray svgDocument(const Drawing& d)
 {
-    struct Drawn {
-        std::size_t index;
-        const model::CurveData* data;
-        engine::PiecewiseCurve curve;
-    };
-    std::vector<Drawn> drawn;
-    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
-    double widest = 0.0;
-    for (std::size_t i = 0; i < project.curves.size(); ++i) {
-        const model::CurveData& c = project.curves[i];
-        if (options.visibleOnly && !c.visible)
-            continue;
-        engine::BuildResult r = engine::PiecewiseCurve::build(c.spec);
-        auto* curve = std::get_if<engine::PiecewiseCurve>(&r);
-        if (!curve || curve->segmentCount() == 0)
-            continue;
-        const engine::Box box = engine::boundingBox(*curve);
-        lo = lo.cwiseMin(box.min);
-        hi = hi.cwiseMax(box.max);
-        widest = std::max(widest, c.style.width);
-        drawn.push_back({i, &c, std::move(*curve)});
-    }
-    if (drawn.empty())
-        lo = hi = Vec3::Zero();
-    const double pad = options.margin + widest / 2.0;
-    const double x0 = lo.x() - pad, y0 = -hi.y() - pad;
-    const double w = std::max(hi.x() - lo.x() + 2 * pad, 1e-9), h = std::max(hi.y() - lo.y() + 2 * pad, 1e-9);
-    const QByteArray unit = project.units == model::Units::Pixels ? QByteArray() : model::unitsName(project.units).toLatin1();
+    const double w = std::max(d.width(), 1e-9), h = std::max(d.height(), 1e-9);
+    const QByteArray unit = d.units == model::Units::Pixels ? QByteArray() : model::unitsName(d.units).toLatin1();
     QByteArray out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     out += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + formatNumber(w) + unit +
-           "\" height=\"" + formatNumber(h) + unit + "\" viewBox=\"" + formatNumber(x0) + ' ' + formatNumber(y0) + ' ' +
-           formatNumber(w) + ' ' + formatNumber(h) + "\">\n";
-    out += "  <title>" + escaped(project.title.isEmpty() ? QStringLiteral("Curve Designer drawing") : project.title) + "</title>\n";
-    for (const Drawn& d : drawn) {
-        out += "  <path id=\"" + elementId(d.index, d.data->name) + "\" fill=\"none\" stroke=\"" +
-               d.data->style.color.name(QColor::HexRgb).toLatin1() + "\" stroke-width=\"" + formatNumber(d.data->style.width) +
-               "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"\n        d=\"" + pathData(d.curve) + "\">\n";
-        out += "    <title>" + escaped(d.data->name) + "</title>\n  </path>\n";
+           "\" height=\"" + formatNumber(h) + unit + "\" viewBox=\"" + formatNumber(d.minX) + ' ' +
+           formatNumber(-d.maxY) + ' ' + formatNumber(w) + ' ' + formatNumber(h) + "\">\n";
+    out += "  <title>" + escaped(d.title.isEmpty() ? QStringLiteral("Curve Designer drawing") : d.title) + "</title>\n";
+    for (std::size_t i = 0; i < d.curves.size(); ++i) {
+        const DrawnCurve& c = d.curves[i];
+        out += "  <path id=\"" + elementId(i, c.name) + "\" fill=\"none\" stroke=\"" + c.color.name(QColor::HexRgb).toLatin1() +
+               "\" stroke-width=\"" + formatNumber(c.width) +
+               "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"\n        d=\"" + pathData(c) + "\">\n";
+        out += "    <title>" + escaped(c.name) + "</title>\n  </path>\n";
+    }
+    bool anyControls = false;
+    for (const DrawnCurve& c : d.curves)
+        anyControls = anyControls || !c.controlPoints.empty();
+    if (anyControls) {
+        const double diagonal = std::hypot(w, h);
+        const QByteArray stroke = formatNumber(diagonal * 0.0008), radius = formatNumber(diagonal * 0.004);
+        out += "  <g id=\"control-points\" fill=\"none\" stroke=\"#6e6e6e\" stroke-width=\"" + stroke + "\">\n";
+        for (std::size_t i = 0; i < d.curves.size(); ++i) {
+            const DrawnCurve& c = d.curves[i];
+            if (c.controlPoints.empty())
+                continue;
+            QByteArray points;
+            for (const Vec3& p : c.controlPoints)
+                points += (points.isEmpty() ? "" : " ") + formatNumber(p.x()) + ',' + formatNumber(-p.y());
+            out += "    <polyline id=\"" + elementId(i, c.name) + "-polygon\" stroke-dasharray=\"" + formatNumber(diagonal * 0.004) +
+                   "\" points=\"" + points + "\"/>\n";
+            for (const Vec3& p : c.controlPoints)
+                out += "    <circle cx=\"" + formatNumber(p.x()) + "\" cy=\"" + formatNumber(-p.y()) + "\" r=\"" + radius +
+                       "\" fill=\"#ffffff\"/>\n";
+        }
+        out += "  </g>\n";
     }
     return out + "</svg>\n";
 }

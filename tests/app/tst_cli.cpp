@@ -179,7 +179,7 @@ private slots:
         QTest::newRow("missing file") << QStringList{QStringLiteral("--sample"), QStringLiteral("3"), missing}
                                       << missing + QStringLiteral(": no such file");
         QTest::newRow("unknown export format") << QStringList{QStringLiteral("--export"), dir.filePath(QStringLiteral("a.xyz")), good}
-                                               << dir.filePath(QStringLiteral("a.xyz")) + QStringLiteral(": cannot export to \"xyz\" files; supported: .svg");
+                                               << dir.filePath(QStringLiteral("a.xyz")) + QStringLiteral(": cannot export to \"xyz\" files; supported: .svg, .pdf, .png, .dxf");
         const QString unwritable = dir.filePath(QStringLiteral("no/such/folder/a.svg"));
         QTest::newRow("unwritable output") << QStringList{QStringLiteral("--export"), unwritable, good}
                                            << unwritable + QStringLiteral(": cannot be written: ");

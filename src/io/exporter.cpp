@@ -1,0 +1,63 @@
+#include "io/exporter.h"
+
+#include "io/dxf_writer.h"
+#include "io/painted_drawing.h"
+#include "io/project_file.h"
+#include "io/svg_writer.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+
+namespace curves::io {
+
+std::optional<ExportFormat> exportFormatFor(const QString& path)
+{
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    for (ExportFormat f : {ExportFormat::Svg, ExportFormat::Pdf, ExportFormat::Png, ExportFormat::Dxf})
+        if (suffix == formatSuffix(f))
+            return f;
+    return std::nullopt;
+}
+
+QString formatSuffix(ExportFormat format)
+{
+    switch (format) {
+    case ExportFormat::Svg: return QStringLiteral("svg");
+    case ExportFormat::Pdf: return QStringLiteral("pdf");
+    case ExportFormat::Png: return QStringLiteral("png");
+    case ExportFormat::Dxf: return QStringLiteral("dxf");
+    }
+    return {};
+}
+
+bool needsGui(ExportFormat format)
+{
+    return format == ExportFormat::Pdf || format == ExportFormat::Png;
+}
+
+std::variant<QByteArray, Error> exportBytes(const Drawing& drawing, ExportFormat format, const ExportOptions& options,
+                                            const QString& target)
+{
+    switch (format) {
+    case ExportFormat::Svg: return svgDocument(drawing);
+    case ExportFormat::Dxf: return dxfDocument(drawing);
+    case ExportFormat::Pdf: return pdfDocument(drawing, options, target);
+    case ExportFormat::Png: return pngImage(drawing, options, target);
+    }
+    return Error{target, QString(), QStringLiteral("unknown format")};
+}
+
+std::optional<Error> exportDrawing(const model::Project& project, const QString& target, const ExportOptions& options)
+{
+    const auto format = exportFormatFor(target);
+    if (!format)
+        return Error{target, QString(),
+                     QCoreApplication::translate("Exporter", "cannot export to \"%1\" files; supported: .svg, .pdf, .png, .dxf")
+                         .arg(QFileInfo(target).suffix())};
+    auto bytes = exportBytes(collectDrawing(project, options), *format, options, target);
+    if (const auto* e = std::get_if<Error>(&bytes))
+        return *e;
+    return writeFileAtomically(target, std::get<QByteArray>(bytes));
+}
+
+}  // namespace curves::io
