@@ -9,6 +9,17 @@
 #include <QFileInfo>
 #include <QIcon>
 
+namespace {
+
+// Headless runs own their stderr: one message for the user, not Qt's notes about the platform.
+void quietMessages(QtMsgType type, const QMessageLogContext&, const QString& message)
+{
+    if (type == QtCriticalMsg || type == QtFatalMsg)
+        fprintf(stderr, "curvedesigner: %s\n", qPrintable(message));
+}
+
+}  // namespace
+
 int main(int argc, char* argv[])
 {
     QCoreApplication::setApplicationName(QStringLiteral("curvedesigner"));
@@ -18,6 +29,7 @@ int main(int argc, char* argv[])
     for (int i = 0; i < argc; ++i)
         arguments << QString::fromLocal8Bit(argv[i]);
     if (curves::app::isHeadless(arguments)) {
+        qInstallMessageHandler(quietMessages);
         auto run = [&] {
             QFile out, err;
             if (!out.open(stdout, QIODevice::WriteOnly) || !err.open(stderr, QIODevice::WriteOnly))

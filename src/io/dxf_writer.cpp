@@ -5,6 +5,8 @@
 #include <dl_dxf.h>
 #include <dl_writer_ascii.h>
 
+#include <QHash>
+#include <QList>
 #include <QString>
 
 namespace curves::io {
@@ -64,6 +66,44 @@ int insertionUnits(model::Units units)
     case model::Units::Pixels: return 0;  // unitless: CAD has no pixel
     }
     return 0;
+}
+
+// dxflib writes the OBJECTS section without owner handles (group 330); readers such as ezdxf's
+// audit then have to guess them. Each object's owner is the dictionary that lists it (groups 350
+// and 360), the root dictionary's is 0: add the missing 330 right after each object's handle.
+QByteArray withObjectOwners(const QByteArray& dxf)
+{
+    const QByteArray marker = "\nOBJECTS\n";
+    const qsizetype found = dxf.indexOf(marker);
+    if (found < 0)
+        return dxf;
+    const qsizetype start = found + marker.size();
+    QList<QByteArray> lines = dxf.mid(start).split('\n');  // code, value, code, value, ...
+    QHash<QByteArray, QByteArray> owner;
+    QByteArray current;
+    for (qsizetype i = 0; i + 1 < lines.size(); i += 2) {
+        const QByteArray code = lines[i].trimmed(), value = lines[i + 1].trimmed();
+        if (code == "5")
+            current = value;
+        else if ((code == "350" || code == "360") && !current.isEmpty())
+            owner.insert(value, current);
+    }
+    QList<QByteArray> out;
+    bool first = true;
+    for (qsizetype i = 0; i + 1 < lines.size(); i += 2) {
+        out << lines[i] << lines[i + 1];
+        const bool handle = lines[i].trimmed() == "5";
+        const bool hasOwner = i + 2 < lines.size() && lines[i + 2].trimmed() == "330";
+        if (handle && !hasOwner) {
+            out << QByteArray("330") << (first ? QByteArray("0") : owner.value(lines[i + 1].trimmed(), QByteArray("0")));
+            first = false;
+        } else if (handle) {
+            first = false;
+        }
+    }
+    if (lines.size() % 2 == 1)
+        out << lines.back();
+    return dxf.left(start) + out.join('\n');
 }
 
 }  // namespace
@@ -146,7 +186,7 @@ QByteArray dxfDocument(const Drawing& drawing)
     dxf.writeObjects(w);
     dxf.writeObjectsEnd(w);
     w.dxfEOF();
-    return out;
+    return withObjectOwners(out);
 }
 
 }  // namespace curves::io

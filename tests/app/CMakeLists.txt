@@ -1,5 +1,5 @@
 # The application's tests: the command line through the real binary.
-curves_add_test(tst_cli SOURCES tst_cli.cpp LIBS curves::io)
+curves_add_test(tst_cli SOURCES tst_cli.cpp LIBS curves::io Qt6::Gui)
 target_compile_definitions(tst_cli PRIVATE
     CURVEDESIGNER_EXE="$<TARGET_FILE:curvedesigner>"
     CURVES_VERSION="${PROJECT_VERSION}")

@@ -8,6 +8,7 @@
 #include "io/project_writer.h"
 #include "support/bad_files.h"
 
+#include <QImage>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
@@ -140,6 +141,61 @@ private slots:
         QCOMPARE(paths, 2);
     }
 
+    void exportWritesEveryFormatWithoutADisplay()
+    {
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.remove(QStringLiteral("DISPLAY"));
+        env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+        const QString example = QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/cardinal-tension.curves");
+        const std::pair<const char*, QByteArray> formats[] = {
+            {"svg", "<?xml"}, {"pdf", "%PDF"}, {"png", "\x89PNG"}, {"dxf", "999\ndxflib"}};
+        for (const auto& [suffix, magic] : formats) {
+            const QString out = dir.filePath(QStringLiteral("all.") + QLatin1String(suffix));
+            const Run r = run({QStringLiteral("--export"), out, example}, env);
+            QVERIFY2(r.exitCode == 0, r.err.constData());
+            QCOMPARE(r.out, QByteArray());
+            QFile f(out);
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            QVERIFY2(f.readAll().startsWith(magic), suffix);
+        }
+    }
+
+    void exportOptionsReachTheFile()
+    {
+        const QString example = QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/bezier-outline.curves");
+        const QString png = dir.filePath(QStringLiteral("opt.png"));
+        QCOMPARE(run({QStringLiteral("--export"), png, QStringLiteral("--dpi"), QStringLiteral("50.8"), example}).exitCode, 0);
+        QImage image(png);
+        QCOMPARE(std::lround(image.dotsPerMeterX() * 0.0254), 51L);
+        const QString svg = dir.filePath(QStringLiteral("opt.svg"));
+        QCOMPARE(run({QStringLiteral("--export"), svg, QStringLiteral("--control-points"), example}).exitCode, 0);
+        QFile f(svg);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QVERIFY(f.readAll().contains("id=\"control-points\""));
+        // hidden curves: left out unless --curves all
+        model::Project project = std::get<io::LoadedProject>(io::loadProject(example)).project;
+        project.curves[1].visible = false;
+        const QString hidden = dir.filePath(QStringLiteral("hidden.curves"));
+        QVERIFY(!io::saveProject(hidden, project));
+        auto paths = [&](const QStringList& extra) {
+            QStringList args{QStringLiteral("--export"), svg};
+            args << extra << hidden;
+            run(args);
+            QFile g(svg);
+            g.open(QIODevice::ReadOnly);
+            return g.readAll().count("<path ");
+        };
+        QCOMPARE(paths({}), qsizetype(1));
+        QCOMPARE(paths({QStringLiteral("--curves"), QStringLiteral("all")}), qsizetype(2));
+        const QString pdf = dir.filePath(QStringLiteral("opt.pdf"));
+        QCOMPARE(run({QStringLiteral("--export"), pdf, QStringLiteral("--page"), QStringLiteral("Letter"), QStringLiteral("--landscape"),
+                      QStringLiteral("--fit-to-page"), example}).exitCode, 0);
+        QProcess info;
+        info.start(QStringLiteral("pdfinfo"), {pdf});
+        info.waitForFinished();
+        QVERIFY2(info.readAllStandardOutput().contains("792 x 612 pts (letter)"), "a landscape Letter page");
+    }
+
     void everyBadFileExitsWithCodeTwoAndItsMessage()
     {
         const auto cases = curves::test::badFiles();
@@ -180,9 +236,18 @@ private slots:
                                       << missing + QStringLiteral(": no such file");
         QTest::newRow("unknown export format") << QStringList{QStringLiteral("--export"), dir.filePath(QStringLiteral("a.xyz")), good}
                                                << dir.filePath(QStringLiteral("a.xyz")) + QStringLiteral(": cannot export to \"xyz\" files; supported: .svg, .pdf, .png, .dxf");
-        const QString unwritable = dir.filePath(QStringLiteral("no/such/folder/a.svg"));
-        QTest::newRow("unwritable output") << QStringList{QStringLiteral("--export"), unwritable, good}
-                                           << unwritable + QStringLiteral(": cannot be written: ");
+        for (const char* suffix : {"svg", "pdf", "png", "dxf"}) {
+            const QString unwritable = dir.filePath(QStringLiteral("no/such/folder/a.") + QLatin1String(suffix));
+            QTest::newRow(qPrintable(QStringLiteral("unwritable %1").arg(QLatin1String(suffix))))
+                << QStringList{QStringLiteral("--export"), unwritable, good} << unwritable + QStringLiteral(": cannot be written: ");
+        }
+        const QString pdf = dir.filePath(QStringLiteral("a.pdf"));
+        QTest::newRow("bad page") << QStringList{QStringLiteral("--export"), pdf, QStringLiteral("--page"), QStringLiteral("B5"), good}
+                                  << QStringLiteral("--page: expected A4, A3, Letter or fit, got \"B5\"");
+        QTest::newRow("bad dpi") << QStringList{QStringLiteral("--export"), pdf, QStringLiteral("--dpi"), QStringLiteral("0"), good}
+                                 << QStringLiteral("--dpi: expected a number from 1 to 10000, got \"0\"");
+        QTest::newRow("bad curves") << QStringList{QStringLiteral("--export"), pdf, QStringLiteral("--curves"), QStringLiteral("some"), good}
+                                    << QStringLiteral("--curves: expected visible or all, got \"some\"");
     }
 
     void badArgumentsExitWithCodeTwo()
@@ -195,6 +260,7 @@ private slots:
         QVERIFY2(r.err.startsWith(("curvedesigner: " + message).toUtf8()), r.err.constData());
         QCOMPARE(r.err.count('\n'), 1);
         QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("a.xyz"))));
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("a.pdf"))));
     }
 };
 

@@ -1,4 +1,5 @@
 foreach(test
-        tst_project_io)
-    curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::io)
+        tst_project_io
+        tst_export)
+    curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::io Qt6::Gui)
 endforeach()

@@ -1,0 +1,339 @@
+// Every export format round-trips through an independent reader, against the engine's geometry:
+//  - SVG parsed back (QXmlStreamReader): path commands reproduce the Bézier control points to 1e-9
+//    in document units, width/height carry the units and match the viewBox; rendered by librsvg
+//    (rsvg-convert) it matches the program's own PNG pixel by pixel within a small tolerance;
+//  - PDF: pdfinfo reports the requested page size; pdftoppm's rendering has the curve where it
+//    belongs at true scale;
+//  - DXF: read back with ezdxf: entity count, control points to 1e-9, knots, a clean audit;
+//  - PNG: size and DPI metadata, the drawing where the curves are, transparent or white.
+// The tools come from Debian packages that .ci/install-deps installs; a missing tool fails.
+
+#include "engine/piecewise_curve.h"
+#include "io/exporter.h"
+#include "io/painted_drawing.h"
+#include "io/project_writer.h"
+
+#include <QFile>
+#include <QImage>
+#include <QImageReader>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QXmlStreamReader>
+
+using namespace curves;
+using engine::Vec3;
+
+namespace {
+
+model::Project sampleProject()
+{
+    model::Project p;
+    p.title = QStringLiteral("Export test");
+    auto add = [&](engine::CurveKind kind, std::vector<Vec3> points, const QColor& color, bool closed = false) {
+        model::CurveData c;
+        c.name = QStringLiteral("Curve %1").arg(p.curves.size() + 1);
+        c.spec.kind = kind;
+        c.spec.closed = closed;
+        c.spec.points = std::move(points);
+        c.style = {color, 0.6};
+        p.curves.push_back(c);
+    };
+    add(engine::CurveKind::Natural, {Vec3(0, 0, 0), Vec3(20, 30, 0), Vec3(45, 10, 0), Vec3(70, 35, 0)}, QColor(0x1f, 0x77, 0xb4));
+    add(engine::CurveKind::Bezier, {Vec3(10, -10, 0), Vec3(30, -30, 0), Vec3(50, 5, 0), Vec3(75, -15, 0)}, QColor(0xd6, 0x27, 0x28));
+    add(engine::CurveKind::CatmullRom, {Vec3(5, 40, 0), Vec3(30, 55, 0), Vec3(60, 45, 0)}, QColor(0x2c, 0xa0, 0x2c), true);
+    return p;
+}
+
+std::vector<engine::CubicBezier> engineBezier(const model::CurveData& c)
+{
+    return std::get<engine::PiecewiseCurve>(engine::PiecewiseCurve::build(c.spec)).bezier();
+}
+
+QByteArray exported(const model::Project& p, io::ExportFormat f, const io::ExportOptions& o = {})
+{
+    auto r = io::exportBytes(io::collectDrawing(p, o), f, o, QStringLiteral("test"));
+    if (const auto* e = std::get_if<io::Error>(&r)) {
+        QTest::qFail(qPrintable(e->text()), __FILE__, __LINE__);
+        return {};
+    }
+    return std::get<QByteArray>(r);
+}
+
+QString tool(const QString& name, const char* package)
+{
+    const QString path = QStandardPaths::findExecutable(name);
+    if (path.isEmpty())
+        QTest::qFail(qPrintable(QStringLiteral("%1 is missing (Debian: %2); .ci/install-deps installs it").arg(name, QLatin1String(package))),
+                     __FILE__, __LINE__);
+    return path;
+}
+
+QByteArray run(const QString& program, const QStringList& args, int* exitCode = nullptr)
+{
+    QProcess p;
+    p.start(program, args);
+    p.waitForFinished(60000);
+    if (exitCode)
+        *exitCode = p.exitCode();
+    return p.readAllStandardOutput() + p.readAllStandardError();
+}
+
+bool write(const QString& path, const QByteArray& data)
+{
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(data) == data.size();
+}
+
+// pdfinfo's page size, within one point of width x height (points).
+bool pageSizeIs(const QString& pdf, double width, double height)
+{
+    const QByteArray info = run(tool(QStringLiteral("pdfinfo"), "poppler-utils"), {pdf});
+    const auto m = QRegularExpression(QStringLiteral("Page size:\\s+([\\d.]+) x ([\\d.]+) pts")).match(QString::fromLatin1(info));
+    const bool ok = m.hasMatch() && std::abs(m.captured(1).toDouble() - width) <= 1.0 && std::abs(m.captured(2).toDouble() - height) <= 1.0;
+    if (!ok)
+        qWarning("pdfinfo: %s", info.constData());
+    return ok;
+}
+
+// A pixel is "ink" where it is clearly darker than white.
+bool ink(QRgb c)
+{
+    return qAlpha(c) > 128 && qGray(c) < 200;
+}
+
+}  // namespace
+
+class Export final : public QObject {
+    Q_OBJECT
+
+private:
+    QTemporaryDir dir;
+
+private slots:
+    void svgPathsReproduceTheEngineBezierPoints()
+    {
+        const model::Project p = sampleProject();
+        const QByteArray svg = exported(p, io::ExportFormat::Svg);
+        QXmlStreamReader xml(svg);
+        std::vector<QString> paths;
+        QString width, height, viewBox;
+        while (!xml.atEnd()) {
+            if (xml.readNext() != QXmlStreamReader::StartElement)
+                continue;
+            if (xml.name() == QLatin1String("svg")) {
+                width = xml.attributes().value(QLatin1String("width")).toString();
+                height = xml.attributes().value(QLatin1String("height")).toString();
+                viewBox = xml.attributes().value(QLatin1String("viewBox")).toString();
+            } else if (xml.name() == QLatin1String("path")) {
+                paths.push_back(xml.attributes().value(QLatin1String("d")).toString());
+            }
+        }
+        QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+        QVERIFY(width.endsWith(QLatin1String("mm")) && height.endsWith(QLatin1String("mm")));
+        const QStringList box = viewBox.split(QLatin1Char(' '));
+        QCOMPARE(box.size(), 4);
+        QCOMPARE(box[2].toDouble(), width.chopped(2).toDouble());
+        QCOMPARE(box[3].toDouble(), height.chopped(2).toDouble());
+        QCOMPARE(paths.size(), p.curves.size());
+        for (std::size_t i = 0; i < paths.size(); ++i) {
+            const auto pieces = engineBezier(p.curves[i]);
+            QStringList tokens = paths[i].split(QLatin1Char(' '), Qt::SkipEmptyParts);
+            QCOMPARE(tokens.takeFirst(), QStringLiteral("M"));
+            std::vector<Vec3> points{Vec3(tokens[0].toDouble(), -tokens[1].toDouble(), 0)};
+            tokens = tokens.mid(2);
+            while (!tokens.isEmpty() && tokens.front() == QLatin1String("C")) {
+                for (int k = 0; k < 3; ++k)
+                    points.push_back(Vec3(tokens[1 + 2 * k].toDouble(), -tokens[2 + 2 * k].toDouble(), 0));
+                tokens = tokens.mid(7);
+            }
+            QCOMPARE(tokens.isEmpty() ? QString() : tokens.front(), p.curves[i].spec.closed ? QStringLiteral("Z") : QString());
+            QCOMPARE(points.size(), 3 * pieces.size() + 1);
+            for (std::size_t s = 0; s < pieces.size(); ++s) {
+                QVERIFY((points[3 * s] - pieces[s].p0).norm() <= 1e-9);
+                QVERIFY((points[3 * s + 1] - pieces[s].c1).norm() <= 1e-9);
+                QVERIFY((points[3 * s + 2] - pieces[s].c2).norm() <= 1e-9);
+                QVERIFY((points[3 * s + 3] - pieces[s].p3).norm() <= 1e-9);
+            }
+        }
+        io::ExportOptions withControls;
+        withControls.controlPoints = true;
+        QVERIFY(exported(p, io::ExportFormat::Svg, withControls).contains("<g id=\"control-points\""));
+    }
+
+    void svgIsValidAndRendersLikeTheProgramsOwnPng()
+    {
+        const model::Project p = sampleProject();
+        const QString svgPath = dir.filePath(QStringLiteral("drawing.svg")), rsvgPng = dir.filePath(QStringLiteral("rsvg.png"));
+        QVERIFY(write(svgPath, exported(p, io::ExportFormat::Svg)));
+        const QString xmllint = tool(QStringLiteral("xmllint"), "libxml2-utils");
+        int code = -1;
+        const QByteArray lint = run(xmllint, {QStringLiteral("--noout"), svgPath}, &code);
+        QVERIFY2(code == 0, lint.constData());
+        const QString rsvg = tool(QStringLiteral("rsvg-convert"), "librsvg2-bin");
+        const QByteArray rsvgOut = run(rsvg, {QStringLiteral("--dpi-x"), QStringLiteral("200"), QStringLiteral("--dpi-y"),
+                                              QStringLiteral("200"), QStringLiteral("-b"), QStringLiteral("white"),
+                                              QStringLiteral("-o"), rsvgPng, svgPath}, &code);
+        QVERIFY2(code == 0, rsvgOut.constData());
+        io::ExportOptions o;
+        o.dpi = 200;
+        const QImage ours = QImage::fromData(exported(p, io::ExportFormat::Png, o)).convertToFormat(QImage::Format_ARGB32);
+        const QImage theirs = QImage(rsvgPng).convertToFormat(QImage::Format_ARGB32);
+        QVERIFY(!ours.isNull() && !theirs.isNull());
+        QVERIFY2(std::abs(ours.width() - theirs.width()) <= 1 && std::abs(ours.height() - theirs.height()) <= 1,
+                 qPrintable(QStringLiteral("%1x%2 vs %3x%4").arg(ours.width()).arg(ours.height()).arg(theirs.width()).arg(theirs.height())));
+        const int w = std::min(ours.width(), theirs.width()), h = std::min(ours.height(), theirs.height());
+        long inkOurs = 0, mismatched = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const bool a = ink(ours.pixel(x, y)), b = ink(theirs.pixel(x, y));
+                inkOurs += a;
+                mismatched += a != b;
+            }
+        QVERIFY(inkOurs > 2000);  // there is a drawing to compare
+        qInfo("%ld of %ld ink pixels differ from librsvg", mismatched, inkOurs);
+        // anti-aliasing differs along the edges of the strokes: a few percent of the ink
+        QVERIFY2(mismatched < inkOurs / 20, qPrintable(QStringLiteral("%1 of %2 ink pixels differ").arg(mismatched).arg(inkOurs)));
+    }
+
+    void pdfHasTheRequestedPageAndTheCurveAtTrueScale()
+    {
+        model::Project p;
+        model::CurveData line;  // a 100 mm horizontal line through the page's centre
+        line.name = QStringLiteral("Line");
+        line.spec.kind = engine::CurveKind::Natural;
+        line.spec.points = {Vec3(0, 0, 0), Vec3(100, 0, 0)};
+        line.style = {Qt::black, 1.0};
+        p.curves.push_back(line);
+        io::ExportOptions o;
+        o.page = io::ExportOptions::Page::A4;
+        const QString pdfPath = dir.filePath(QStringLiteral("a4.pdf"));
+        QVERIFY(write(pdfPath, exported(p, io::ExportFormat::Pdf, o)));
+        QVERIFY(pageSizeIs(pdfPath, 595.28, 841.89));  // A4 in points (Qt writes whole points)
+        // rendered at 25.4 dpi one pixel is one millimetre: the line spans 100 px about the centre
+        run(tool(QStringLiteral("pdftoppm"), "poppler-utils"),
+            {QStringLiteral("-png"), QStringLiteral("-r"), QStringLiteral("25.4"), QStringLiteral("-singlefile"), pdfPath,
+             dir.filePath(QStringLiteral("a4"))});
+        const QImage page(dir.filePath(QStringLiteral("a4.png")));
+        QVERIFY(!page.isNull());
+        QVERIFY(std::abs(page.width() - 210) <= 1 && std::abs(page.height() - 297) <= 1);  // whole points
+        int left = page.width(), right = -1;
+        for (int x = 0; x < page.width(); ++x)
+            for (int y = 140; y <= 156; ++y)
+                if (qGray(page.pixel(x, y)) < 160) {
+                    left = std::min(left, x);
+                    right = std::max(right, x);
+                }
+        QVERIFY2(std::abs(left - 55) <= 2 && std::abs(right - 155) <= 2, qPrintable(QStringLiteral("ink from %1 to %2").arg(left).arg(right)));
+        // landscape, and the drawing's own size
+        o.landscape = true;
+        QVERIFY(write(pdfPath, exported(p, io::ExportFormat::Pdf, o)));
+        QVERIFY(pageSizeIs(pdfPath, 841.89, 595.28));
+        o = {};
+        QVERIFY(write(pdfPath, exported(p, io::ExportFormat::Pdf, o)));
+        QVERIFY(pageSizeIs(pdfPath, 121 / 25.4 * 72, 21 / 25.4 * 72));  // (100 + 1 + 20) x (1 + 20) mm
+    }
+
+    void dxfReadsBackWithEzdxf()
+    {
+        model::Project p = sampleProject();
+        model::CurveData space;  // and a 3-D curve
+        space.name = QStringLiteral("Helix");
+        space.spec.kind = engine::CurveKind::CatmullRom;
+        space.spec.dimension = 3;
+        for (int i = 0; i < 6; ++i)
+            space.spec.points.push_back(Vec3(10 * std::cos(i), 10 * std::sin(i), 2.5 * i));
+        p.curves.push_back(space);
+        const QString dxfPath = dir.filePath(QStringLiteral("drawing.dxf")), expectedPath = dir.filePath(QStringLiteral("expected.json"));
+        QVERIFY(write(dxfPath, exported(p, io::ExportFormat::Dxf)));
+        QJsonArray splines;
+        for (std::size_t i = 0; i < p.curves.size(); ++i) {
+            QJsonArray points;
+            const auto pieces = engineBezier(p.curves[i]);
+            auto add = [&](const Vec3& v) { points.append(QJsonArray{v.x(), v.y(), v.z()}); };
+            add(pieces.front().p0);
+            for (const auto& z : pieces) {
+                add(z.c1);
+                add(z.c2);
+                add(z.p3);
+            }
+            splines.append(QJsonObject{{QStringLiteral("layer"), QStringLiteral("C%1-%2").arg(i + 1).arg(p.curves[i].name)},
+                                       {QStringLiteral("control_points"), points}});
+        }
+        QVERIFY(write(expectedPath, QJsonDocument(QJsonObject{{QStringLiteral("insunits"), 4}, {QStringLiteral("splines"), splines}}).toJson()));
+        int code = -1;
+        const QByteArray result = run(QStringLiteral("/usr/bin/python3"), {QStringLiteral(CURVES_SOURCE_DIR "/tests/io/check_dxf.py"), dxfPath, expectedPath}, &code);
+        QVERIFY2(code == 0 && result.trimmed() == "ok", result.constData());
+    }
+
+    void pngHasItsSizeDpiAndTheDrawing()
+    {
+        const model::Project p = sampleProject();
+        io::ExportOptions o;
+        o.dpi = 150;
+        const QByteArray png = exported(p, io::ExportFormat::Png, o);
+        const io::Drawing d = io::collectDrawing(p, o);
+        QImage image = QImage::fromData(png, "PNG");
+        QCOMPARE(image.width(), int(std::ceil(d.width() / 25.4 * 150)));
+        QCOMPARE(image.height(), int(std::ceil(d.height() / 25.4 * 150)));
+        QCOMPARE(std::lround(image.dotsPerMeterX() * 0.0254), 150L);
+        const Vec3 onCurve = std::get<engine::PiecewiseCurve>(engine::PiecewiseCurve::build(p.curves[0].spec)).point(1, 0.5);
+        const double s = 150 / 25.4;
+        const QPoint at(int((onCurve.x() - d.minX) * s), int((d.maxY - onCurve.y()) * s));
+        bool found = false;
+        for (int dy = -2; dy <= 2; ++dy)
+            for (int dx = -2; dx <= 2; ++dx)
+                found = found || ink(image.pixel(at + QPoint(dx, dy)));
+        QVERIFY(found);
+        QCOMPARE(image.pixel(0, image.height() - 1), qRgb(255, 255, 255));
+        o.transparent = true;
+        o.pixelWidth = 400;
+        image = QImage::fromData(exported(p, io::ExportFormat::Png, o), "PNG");
+        QCOMPARE(image.width(), 400);
+        QVERIFY(image.hasAlphaChannel());
+        QCOMPARE(qAlpha(image.pixel(0, image.height() - 1)), 0);
+        o.pixelWidth = 0;
+        o.dpi = 10000;  // far too many pixels: refused with a message, not a crash
+        auto refused = io::exportBytes(io::collectDrawing(p, o), io::ExportFormat::Png, o, QStringLiteral("big.png"));
+        QVERIFY(std::holds_alternative<io::Error>(refused));
+    }
+
+    void exportsAreAtomicAndRefuseUnknownFormats()
+    {
+        const model::Project p = sampleProject();
+        QVERIFY(io::exportDrawing(p, dir.filePath(QStringLiteral("x.svgz")), {}));
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("x.svgz"))));
+        const QString missingDir = dir.filePath(QStringLiteral("none/x.pdf"));
+        const auto e = io::exportDrawing(p, missingDir, {});
+        QVERIFY(e);
+        QVERIFY(e->text().startsWith(missingDir + QStringLiteral(": cannot be written")));
+        for (const char* suffix : {"svg", "pdf", "png", "dxf"}) {
+            const QString path = dir.filePath(QStringLiteral("ok.") + QLatin1String(suffix));
+            QVERIFY(!io::exportDrawing(p, path, {}));
+            QVERIFY(QFile(path).size() > 100);
+        }
+    }
+
+    void aHighDegreePolynomialIsNamedAsApproximated()
+    {
+        model::Project p;
+        model::CurveData c;
+        c.name = QStringLiteral("Wiggle");
+        c.spec.kind = engine::CurveKind::Polynomial;
+        for (int i = 0; i < 9; ++i)
+            c.spec.points.push_back(Vec3(i, (i % 2) * 3.0, 0));
+        p.curves.push_back(c);
+        const io::Drawing d = io::collectDrawing(p, {});
+        QCOMPARE(d.notes.size(), 1);
+        QVERIFY(d.notes.front().startsWith(QStringLiteral("Wiggle is a polynomial of degree above 3, exported as cubic pieces within")));
+        QVERIFY(!d.curves.front().exact);
+    }
+};
+
+QTEST_MAIN(Export)
+#include "tst_export.moc"
