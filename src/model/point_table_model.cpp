@@ -110,7 +110,7 @@ QVariant PointTableModel::data(const QModelIndex& index, int role) const
     if (index.row() >= static_cast<int>(source.size()))
         return {};
     const double v = source[static_cast<std::size_t>(index.row())][index.column() % dims];
-    return role == Qt::EditRole ? QVariant(v) : QVariant(QString::number(v, 'g', 12));
+    return role == Qt::EditRole ? QVariant(v) : QVariant(QString::number(v, 'g', 8));
 }
 
 bool PointTableModel::setData(const QModelIndex& index, const QVariant& value, int role)
@@ -133,14 +133,16 @@ bool PointTableModel::setData(const QModelIndex& index, const QVariant& value, i
 
 QVariant PointTableModel::headerData(int section, Qt::Orientation orientation, int role) const
 {
-    if (role != Qt::DisplayRole)
-        return {};
     if (orientation == Qt::Vertical)
-        return section;
+        return role == Qt::DisplayRole ? QVariant(section) : QVariant();
     static const char* const axes[] = {"x", "y", "z"};
     const int dims = coordinateColumns();
     const QString axis = QString::fromLatin1(axes[section % dims]);
-    return section < dims ? axis : tr("tangent %1").arg(axis);
+    if (role == Qt::DisplayRole)
+        return section < dims ? axis : QStringLiteral("m") + axis;  // m: the tangent, as in docs/engine.md
+    if (role == Qt::ToolTipRole)
+        return section < dims ? tr("The point's %1 coordinate").arg(axis) : tr("The tangent m = dP/dt, its %1 component").arg(axis);
+    return {};
 }
 
 Qt::ItemFlags PointTableModel::flags(const QModelIndex& index) const

@@ -5,7 +5,9 @@
 // close; a bad file shows its message and keeps the document; the Equations panel shows the
 // chapter's system; zoom keeps the point under the cursor and Zoom to Fit shows everything.
 
+#include "app/export_dialog.h"
 #include "app/main_window.h"
+#include "app/print_drawing.h"
 #include "app/panels/equations_panel.h"
 #include "app/panels/points_panel.h"
 #include "app/panels/properties_panel.h"
@@ -22,6 +24,10 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPrintPreviewDialog>
+#include <QPrinter>
+#include <QProcess>
+#include <QToolBar>
 #include <QSlider>
 #include <QStandardPaths>
 #include <QTableView>
@@ -324,6 +330,86 @@ private slots:
         window->editor().setVisible(curve(0).id, false);
         const Vec3 on = window->document().solved(curve(0).id)->point(1, 0.5);
         QVERIFY(!window->scene()->curveAt(window->canvas()->mapToScene(toViewport(*window, on))));
+    }
+
+    void exportingFromTheDialogWritesTheChosenFormat()
+    {
+        open(QStringLiteral("bezier-outline.curves"));
+        QTemporaryDir dir;
+        const QString target = dir.filePath(QStringLiteral("leaf.dxf"));
+        bool seen = false;
+        QTimer::singleShot(0, [&] {
+            auto* dialog = qobject_cast<app::ExportDialog*>(QApplication::activeModalWidget());
+            if (!dialog)
+                return;
+            seen = true;
+            dialog->setPath(target);
+            QCOMPARE(dialog->options().curves, io::ExportOptions::Curves::Visible);
+            dialog->accept();
+        });
+        action("actionExport")->trigger();
+        QVERIFY(seen);
+        QFile f(target);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll().count("SPLINE"), qsizetype(2));
+        // the choices are remembered: the next dialog proposes DXF again
+        QTimer::singleShot(0, [&] {
+            auto* dialog = qobject_cast<app::ExportDialog*>(QApplication::activeModalWidget());
+            QVERIFY(dialog && dialog->path().endsWith(QLatin1String(".dxf")));
+            dialog->reject();
+        });
+        action("actionExport")->trigger();
+    }
+
+    void printingIsAtTrueScaleWithAFooter()
+    {
+        QTemporaryDir dir;
+        model::Project p;
+        model::CurveData line;
+        line.name = QStringLiteral("Ruler");
+        line.spec.kind = engine::CurveKind::Natural;
+        line.spec.points = {Vec3(0, 0, 0), Vec3(100, 0, 0)};
+        line.style = {Qt::black, 0.8};
+        p.curves.push_back(line);
+        QPrinter printer(QPrinter::HighResolution);
+        printer.setOutputFormat(QPrinter::PdfFormat);
+        printer.setOutputFileName(dir.filePath(QStringLiteral("print.pdf")));
+        printer.setPageSize(QPageSize(QPageSize::A4));
+        app::printDrawing(printer, p, QStringLiteral("ruler.curves"), false);
+        QProcess render;
+        render.start(QStringLiteral("pdftoppm"), {QStringLiteral("-png"), QStringLiteral("-r"), QStringLiteral("25.4"), QStringLiteral("-singlefile"),
+                                                  dir.filePath(QStringLiteral("print.pdf")), dir.filePath(QStringLiteral("print"))});
+        QVERIFY(render.waitForFinished(30000));
+        const QImage page(dir.filePath(QStringLiteral("print.png")));
+        QVERIFY2(!page.isNull(), "pdftoppm (poppler-utils) rendered nothing");
+        int left = page.width(), right = -1;  // one pixel per millimetre: the line is 100 px long
+        for (int y = 0; y < page.height() - 20; ++y)
+            for (int x = 0; x < page.width(); ++x)
+                if (qGray(page.pixel(x, y)) < 128) {
+                    left = std::min(left, x);
+                    right = std::max(right, x);
+                }
+        QVERIFY2(std::abs((right - left) - 100) <= 2, qPrintable(QStringLiteral("%1 mm").arg(right - left)));
+        QProcess text;
+        text.start(QStringLiteral("pdftotext"), {dir.filePath(QStringLiteral("print.pdf")), QStringLiteral("-")});
+        QVERIFY(text.waitForFinished(30000));
+        QVERIFY(QString::fromUtf8(text.readAllStandardOutput()).contains(QStringLiteral("ruler.curves — scale 1:1 (mm)")));
+    }
+
+    void thePrintPreviewOpensFromTheWindow()
+    {
+        open(QStringLiteral("closed-natural.curves"));
+        bool seen = false;
+        QTimer::singleShot(200, [&] {
+            auto* preview = qobject_cast<QPrintPreviewDialog*>(QApplication::activeModalWidget());
+            seen = preview != nullptr;
+            if (preview) {
+                QVERIFY(preview->findChild<QToolBar*>()->actions().last()->text() == QStringLiteral("Fit to Page"));
+                preview->reject();
+            }
+        });
+        action("actionPrintPreview")->trigger();
+        QVERIFY(seen);
     }
 
     void zoomKeepsThePointUnderTheCursorAndFitShowsAll()

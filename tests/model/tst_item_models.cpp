@@ -94,7 +94,7 @@ private slots:
         QCOMPARE(changed.first().at(0).toModelIndex().row(), 1);
         model.setCurve(b);  // Hermite: x, y and the tangent's
         QCOMPARE(model.columnCount(), 4);
-        QCOMPARE(model.headerData(2, Qt::Horizontal, Qt::DisplayRole).toString(), QStringLiteral("tangent x"));
+        QCOMPARE(model.headerData(2, Qt::Horizontal, Qt::DisplayRole).toString(), QStringLiteral("mx"));
         editor.convertKind(b, CurveKind::Bezier);
         QCOMPARE(model.columnCount(), 2);
         editor.removeCurves({b});
