@@ -47,7 +47,7 @@ int main(int argc, char* argv[])
     }
     QApplication app(argc, argv);
     QApplication::setApplicationDisplayName(QStringLiteral("Curve Designer"));
-    QGuiApplication::setDesktopFileName(QStringLiteral("curvedesigner"));
+    QGuiApplication::setDesktopFileName(QStringLiteral("org.curvedesigner.CurveDesigner"));
     curves::app::MainWindow window;
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/curvedesigner.svg")));
     window.show();
