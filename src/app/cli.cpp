@@ -32,6 +32,7 @@ struct Options {
     QCommandLineOption landscape{QStringLiteral("landscape"), tr("PDF: turn the page to landscape.")};
     QCommandLineOption fitToPage{QStringLiteral("fit-to-page"), tr("PDF: scale the drawing to the page instead of 1:1.")};
     QCommandLineOption dpi{QStringLiteral("dpi"), tr("PNG resolution in dots per inch (default 300)."), tr("N")};
+    QCommandLineOption width{QStringLiteral("width"), tr("PNG width in pixels (instead of --dpi)."), tr("N")};
     QCommandLineOption curves{QStringLiteral("curves"), tr("Which curves to export: visible (the default) or all."), tr("WHICH")};
     QCommandLineOption controlPoints{QStringLiteral("control-points"), tr("Also draw the control points and polygons.")};
     QCommandLineOption help{{QStringLiteral("h"), QStringLiteral("help")}, tr("Show this help.")};
@@ -41,7 +42,7 @@ struct Options {
     {
         p.setApplicationDescription(tr("Curve Designer: design spline curves by hand.\n"
                                        "Without options it opens FILE in the designer."));
-        p.addOptions({sample, exportTo, page, landscape, fitToPage, dpi, curves, controlPoints, help, version});
+        p.addOptions({sample, exportTo, page, landscape, fitToPage, dpi, width, curves, controlPoints, help, version});
         p.addPositionalArgument(QStringLiteral("FILE"), tr("A Curve Designer project (.curves)."));
     }
 };
@@ -68,6 +69,12 @@ std::variant<io::ExportOptions, QString> exportOptions(const QCommandLineParser&
         options.dpi = parser.value(o.dpi).toDouble(&ok);
         if (!ok || !(options.dpi >= 1 && options.dpi <= 10000))
             return tr("--dpi: expected a number from 1 to 10000, got \"%1\"").arg(parser.value(o.dpi));
+    }
+    if (parser.isSet(o.width)) {
+        bool ok = false;
+        options.pixelWidth = parser.value(o.width).toInt(&ok);
+        if (!ok || options.pixelWidth < 1 || options.pixelWidth > 100000)
+            return tr("--width: expected a whole number of pixels from 1 to 100000, got \"%1\"").arg(parser.value(o.width));
     }
     if (parser.isSet(o.curves)) {
         const QString which = parser.value(o.curves).toLower();

@@ -167,6 +167,8 @@ private slots:
         QCOMPARE(run({QStringLiteral("--export"), png, QStringLiteral("--dpi"), QStringLiteral("50.8"), example}).exitCode, 0);
         QImage image(png);
         QCOMPARE(std::lround(image.dotsPerMeterX() * 0.0254), 51L);
+        QCOMPARE(run({QStringLiteral("--export"), png, QStringLiteral("--width"), QStringLiteral("321"), example}).exitCode, 0);
+        QCOMPARE(QImage(png).width(), 321);
         const QString svg = dir.filePath(QStringLiteral("opt.svg"));
         QCOMPARE(run({QStringLiteral("--export"), svg, QStringLiteral("--control-points"), example}).exitCode, 0);
         QFile f(svg);
@@ -246,6 +248,8 @@ private slots:
                                   << QStringLiteral("--page: expected A4, A3, Letter or fit, got \"B5\"");
         QTest::newRow("bad dpi") << QStringList{QStringLiteral("--export"), pdf, QStringLiteral("--dpi"), QStringLiteral("0"), good}
                                  << QStringLiteral("--dpi: expected a number from 1 to 10000, got \"0\"");
+        QTest::newRow("bad width") << QStringList{QStringLiteral("--export"), pdf, QStringLiteral("--width"), QStringLiteral("-3"), good}
+                                   << QStringLiteral("--width: expected a whole number of pixels from 1 to 100000, got \"-3\"");
         QTest::newRow("bad curves") << QStringList{QStringLiteral("--export"), pdf, QStringLiteral("--curves"), QStringLiteral("some"), good}
                                     << QStringLiteral("--curves: expected visible or all, got \"some\"");
     }
