@@ -87,6 +87,7 @@ std::variant<io::ExportOptions, QString> exportOptions(const QCommandLineParser&
     return options;
 }
 
+// The project, refused (with its message) if any curve cannot be solved; warnings are passed on.
 std::optional<io::LoadedProject> loadForCli(const QString& path, QIODevice& err)
 {
     auto loaded = io::loadProject(path);
@@ -99,6 +100,8 @@ std::optional<io::LoadedProject> loadForCli(const QString& path, QIODevice& err)
         say(err, problem->text());
         return std::nullopt;
     }
+    for (const QString& w : project.warnings)
+        say(err, tr("warning: %1").arg(w));
     return std::move(project);
 }
 
@@ -113,8 +116,6 @@ int sample(const QString& countText, const QString& path, QIODevice& out, QIODev
     const auto project = loadForCli(path, err);
     if (!project)
         return InvalidInput;
-    for (const QString& w : project->warnings)
-        say(err, tr("warning: %1").arg(w));
     if (auto e = io::writeSamples(project->project, n, out, path)) {
         say(err, e->text());
         return InvalidInput;
@@ -132,8 +133,6 @@ int exportDrawing(const QString& target, const QString& path, const io::ExportOp
     const auto project = loadForCli(path, err);
     if (!project)
         return InvalidInput;
-    for (const QString& w : project->warnings)
-        say(err, tr("warning: %1").arg(w));
     if (auto e = io::exportDrawing(project->project, target, options)) {
         say(err, e->text());
         return InvalidInput;

@@ -109,12 +109,19 @@ std::span<const CubicBezier> PiecewiseCurve::segmentPieces(int segment) const
     return {m_bezier.data() + first, last - first};
 }
 
-Vec3 PiecewiseCurve::graphOrClampedPoint(int segment, double t) const
+std::optional<std::pair<std::size_t, double>> PiecewiseCurve::locate(int segment, double t) const noexcept
 {
     if (m_segmentCount == 0)
+        return std::nullopt;
+    return std::pair{static_cast<std::size_t>(clampSegment(segment)), std::clamp(t, 0.0, 1.0)};
+}
+
+Vec3 PiecewiseCurve::graphOrClampedPoint(int segment, double t0) const
+{
+    const auto at = locate(segment, t0);
+    if (!at)
         return Vec3::Zero();
-    const auto s = static_cast<std::size_t>(clampSegment(segment));
-    t = std::clamp(t, 0.0, 1.0);
+    const auto [s, t] = *at;
     if (m_kind == CurveKind::Polynomial) {
         const double x = std::lerp(m_knotX[s], m_knotX[s + 1], t);
         return Vec3(x, m_polynomial.value(x), 0.0);
@@ -125,12 +132,12 @@ Vec3 PiecewiseCurve::graphOrClampedPoint(int segment, double t) const
     return p;
 }
 
-Vec3 PiecewiseCurve::derivative(int segment, double t) const
+Vec3 PiecewiseCurve::derivative(int segment, double t0) const
 {
-    if (m_segmentCount == 0)
+    const auto at = locate(segment, t0);
+    if (!at)
         return Vec3::Zero();
-    const auto s = static_cast<std::size_t>(clampSegment(segment));
-    t = std::clamp(t, 0.0, 1.0);
+    const auto [s, t] = *at;
     if (m_kind == CurveKind::Polynomial) {
         const double h = m_knotX[s + 1] - m_knotX[s];
         return Vec3(h, h * m_polynomial.derivative(std::lerp(m_knotX[s], m_knotX[s + 1], t)), 0.0);
@@ -138,12 +145,12 @@ Vec3 PiecewiseCurve::derivative(int segment, double t) const
     return m_bezier[s].derivative(t);
 }
 
-Vec3 PiecewiseCurve::secondDerivative(int segment, double t) const
+Vec3 PiecewiseCurve::secondDerivative(int segment, double t0) const
 {
-    if (m_segmentCount == 0)
+    const auto at = locate(segment, t0);
+    if (!at)
         return Vec3::Zero();
-    const auto s = static_cast<std::size_t>(clampSegment(segment));
-    t = std::clamp(t, 0.0, 1.0);
+    const auto [s, t] = *at;
     if (m_kind == CurveKind::Polynomial) {
         const double h = m_knotX[s + 1] - m_knotX[s];
         const double x = std::lerp(m_knotX[s], m_knotX[s + 1], t);

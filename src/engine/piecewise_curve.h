@@ -14,6 +14,7 @@
 
 #include <optional>
 #include <span>
+#include <utility>
 #include <string>
 #include <variant>
 #include <vector>
@@ -82,6 +83,8 @@ private:
     [[nodiscard]] std::optional<SpecError> buildPolynomial(const CurveSpec& spec);
     [[nodiscard]] int clampSegment(int segment) const noexcept;
     [[nodiscard]] Vec3 graphOrClampedPoint(int segment, double t) const;
+    // The segment index and t, clamped into range; nothing for an empty curve.
+    [[nodiscard]] std::optional<std::pair<std::size_t, double>> locate(int segment, double t) const noexcept;
 
     CurveKind m_kind = CurveKind::Natural;
     int m_dimension = 2;

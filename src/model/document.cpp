@@ -279,52 +279,37 @@ void Document::setProperties(CurveId id, const CurveProperties& properties)
     emit curveChanged(id, changes);
 }
 
-void Document::setName(CurveId id, QString name)
+template <typename T>
+void Document::setAttribute(CurveId id, T CurveData::*field, T value, CurveChange change)
 {
     const int row = requireRow(id);
     if (row < 0)
         return;
     CurveData& c = m_project.curves[static_cast<std::size_t>(row)];
-    if (c.name == name)
+    if (c.*field == value)
         return;
-    c.name = std::move(name);
-    emit curveChanged(id, CurveChange::Name);
+    c.*field = std::move(value);
+    emit curveChanged(id, change);
+}
+
+void Document::setName(CurveId id, QString name)
+{
+    setAttribute(id, &CurveData::name, std::move(name), CurveChange::Name);
 }
 
 void Document::setStyle(CurveId id, CurveStyle style)
 {
-    const int row = requireRow(id);
-    if (row < 0)
-        return;
-    CurveData& c = m_project.curves[static_cast<std::size_t>(row)];
-    if (c.style == style)
-        return;
-    c.style = style;
-    emit curveChanged(id, CurveChange::Style);
+    setAttribute(id, &CurveData::style, std::move(style), CurveChange::Style);
 }
 
 void Document::setVisible(CurveId id, bool visible)
 {
-    const int row = requireRow(id);
-    if (row < 0)
-        return;
-    CurveData& c = m_project.curves[static_cast<std::size_t>(row)];
-    if (c.visible == visible)
-        return;
-    c.visible = visible;
-    emit curveChanged(id, CurveChange::Visibility);
+    setAttribute(id, &CurveData::visible, visible, CurveChange::Visibility);
 }
 
 void Document::setLocked(CurveId id, bool locked)
 {
-    const int row = requireRow(id);
-    if (row < 0)
-        return;
-    CurveData& c = m_project.curves[static_cast<std::size_t>(row)];
-    if (c.locked == locked)
-        return;
-    c.locked = locked;
-    emit curveChanged(id, CurveChange::Lock);
+    setAttribute(id, &CurveData::locked, locked, CurveChange::Lock);
 }
 
 void Document::setUnits(Units units)

@@ -107,6 +107,8 @@ signals:
 
 private:
     [[nodiscard]] int requireRow(CurveId id) const;  // asserts; -1 in release builds if missing
+    template <typename T>
+    void setAttribute(CurveId id, T CurveData::*field, T value, CurveChange change);
     void resolveAll(int row);
     void resolvePoints(int row, int firstPoint, int lastPoint);
 

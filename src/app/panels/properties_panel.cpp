@@ -53,8 +53,7 @@ PropertiesPanel::PropertiesPanel(model::Document& document, model::Editor& edito
             refresh();
     };
     connect(&document, &model::Document::curveChanged, this, mine);
-    connect(&document, &model::Document::geometryChanged, this, mine);
-    connect(&document, &model::Document::pointsChanged, this, mine);
+    connect(&document, &model::Document::geometryChanged, this, mine);  // also follows every point move
     connect(&document, &model::Document::pointsInserted, this, mine);
     connect(&document, &model::Document::pointsRemoved, this, mine);
     connect(&document, &model::Document::modelReset, this, &PropertiesPanel::refresh);
