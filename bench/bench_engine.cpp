@@ -34,19 +34,6 @@ void naturalSolve(benchmark::State& state, bool closed)
     state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
-// A first build from a spec, allocation included (opening a file).
-void naturalBuild(benchmark::State& state, bool closed)
-{
-    const engine::CurveSpec spec = naturalSpec(int(state.range(0)), closed);
-    for (auto _ : state) {
-        engine::BuildResult r = PiecewiseCurve::build(spec);
-        benchmark::DoNotOptimize(r);
-    }
-    state.SetItemsProcessed(state.iterations() * state.range(0));
-}
-
-void BM_NaturalOpenBuild(benchmark::State& state) { naturalBuild(state, false); }
-void BM_NaturalClosedBuild(benchmark::State& state) { naturalBuild(state, true); }
 void BM_NaturalOpenSolve(benchmark::State& state) { naturalSolve(state, false); }
 void BM_NaturalClosedSolve(benchmark::State& state) { naturalSolve(state, true); }
 
@@ -96,8 +83,6 @@ void sizes(benchmark::internal::Benchmark* b)
 
 BENCHMARK(BM_NaturalOpenSolve)->Name("natural_open_solve/engine")->Apply(sizes);
 BENCHMARK(BM_NaturalClosedSolve)->Name("natural_closed_solve/engine")->Apply(sizes);
-BENCHMARK(BM_NaturalOpenBuild)->Name("natural_open_build/engine")->Apply(sizes);
-BENCHMARK(BM_NaturalClosedBuild)->Name("natural_closed_build/engine")->Apply(sizes);
 BENCHMARK(BM_Eval)->Name("eval/engine")->Apply(sizes);
 BENCHMARK(BM_Bezier)->Name("bezier/engine")->Apply(sizes);
 BENCHMARK(BM_Flatten)->Name("flatten/engine")->Apply(sizes);
