@@ -23,7 +23,9 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QMessageBox>
+#include <QMenu>
 #include <QMimeData>
+#include <QSettings>
 #include <QPrintPreviewDialog>
 #include <QPrinter>
 #include <QProcess>
@@ -410,6 +412,42 @@ private slots:
         });
         action("actionPrintPreview")->trigger();
         QVERIFY(seen);
+    }
+
+    void copyPasteAndCutCurves()
+    {
+        open(QStringLiteral("bezier-outline.curves"));
+        window->selection().setCurrentCurve(curve(1).id);
+        action("actionCopy")->trigger();
+        action("actionPaste")->trigger();
+        QCOMPARE(window->document().curveCount(), 3);
+        QCOMPARE(curve(2).spec, curve(1).spec);
+        QCOMPARE(curve(2).name, QStringLiteral("Curve 3"));
+        QCOMPARE(window->selection().currentCurve(), curve(2).id);
+        action("actionCut")->trigger();
+        QCOMPARE(window->document().curveCount(), 2);
+        action("actionPaste")->trigger();
+        QCOMPARE(window->document().curveCount(), 3);
+        QCOMPARE(window->document().undoStack().count(), 3);  // paste, cut, paste: each undoable
+    }
+
+    void recentFilesAreRemembered()
+    {
+        open(QStringLiteral("chapter-hermite.curves"));
+        auto* recent = window->findChild<QMenu*>(QStringLiteral("menuOpenRecent"));
+        QVERIFY(recent && recent->isEnabled());
+        QVERIFY(recent->actions().front()->text().endsWith(QStringLiteral("chapter-hermite.curves")));
+        open(QStringLiteral("chapter-cubic.curves"));
+        recent->actions().at(1)->trigger();  // the older one, now second
+        QCOMPARE(curve(0).name, QStringLiteral("Hermite segment"));
+    }
+
+    void newDrawingsUseThePreferredUnits()
+    {
+        QSettings().setValue(QStringLiteral("new/units"), QStringLiteral("in"));
+        action("actionNew")->trigger();
+        QCOMPARE(window->document().project().units, model::Units::Inches);
+        QSettings().remove(QStringLiteral("new/units"));
     }
 
     void zoomKeepsThePointUnderTheCursorAndFitShowsAll()
