@@ -154,8 +154,7 @@ std::optional<CurveScene::CurveHit> CurveScene::curveAt(const QPointF& scenePos)
         if (!c.visible || !curve || it == m_items.end() ||
             !it->second->boundingRect().adjusted(-reach, -reach, reach, reach).contains(scenePos))
             continue;
-        engine::Vec3 flat = query;  // 3-D curves are hit from above
-        const auto nearest = engine::nearestPoint(*curve, flat);
+        const auto nearest = engine::nearestPoint(*curve, query, true);  // 3-D curves are hit from above
         if (!nearest)
             continue;
         const QPointF onCurve = toScene(nearest->point);

@@ -146,6 +146,20 @@ private slots:
         QVERIFY(!nearestPoint(PiecewiseCurve(), Vec3::Zero()));
     }
 
+    void nearestPointInPlaneIgnoresHeight()
+    {
+        CurveSpec spec;  // a straight 3-D line high above the plane, from (0, 0, 50) to (10, 0, 50)
+        spec.kind = CurveKind::CatmullRom;
+        spec.dimension = 3;
+        spec.points = {Vec3(0, 0, 50), Vec3(10, 0, 50)};
+        const PiecewiseCurve curve = buildOrFail(spec);
+        const auto above = nearestPoint(curve, Vec3(4, 1, 0), true);
+        QVERIFY(above);
+        QVERIFY(std::abs(above->distance - 1.0) < 1e-9);
+        QVERIFY(std::abs(above->point.x() - 4.0) < 1e-9);
+        QVERIFY(std::abs(nearestPoint(curve, Vec3(4, 1, 0))->distance - std::hypot(1.0, 50.0)) < 1e-9);
+    }
+
     void flattenedPolylineStaysWithinTolerance()
     {
         std::mt19937_64 rng(33);
