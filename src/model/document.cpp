@@ -159,15 +159,16 @@ void Document::moveCurve(CurveId id, int toRow)
     emit curveMoved(id, from, toRow);
 }
 
-void Document::setPoints(CurveId id, std::span<const int> indices, std::span<const engine::Vec3> points)
+void Document::assignAt(CurveId id, std::vector<engine::Vec3> engine::CurveSpec::*list, std::span<const int> indices,
+                        std::span<const engine::Vec3> values)
 {
     const int row = requireRow(id);
     if (row < 0)
         return;
-    auto& spec = m_project.curves[static_cast<std::size_t>(row)].spec;
+    auto& target = m_project.curves[static_cast<std::size_t>(row)].spec.*list;
     int lo = INT_MAX, hi = -1;
     for (std::size_t k = 0; k < indices.size(); ++k) {
-        spec.points[static_cast<std::size_t>(indices[k])] = canonical(points[k]);
+        target[static_cast<std::size_t>(indices[k])] = canonical(values[k]);
         lo = std::min(lo, indices[k]);
         hi = std::max(hi, indices[k]);
     }
@@ -177,22 +178,14 @@ void Document::setPoints(CurveId id, std::span<const int> indices, std::span<con
     emit pointsChanged(id, lo, hi);
 }
 
+void Document::setPoints(CurveId id, std::span<const int> indices, std::span<const engine::Vec3> points)
+{
+    assignAt(id, &engine::CurveSpec::points, indices, points);
+}
+
 void Document::setTangents(CurveId id, std::span<const int> indices, std::span<const engine::Vec3> tangents)
 {
-    const int row = requireRow(id);
-    if (row < 0)
-        return;
-    auto& spec = m_project.curves[static_cast<std::size_t>(row)].spec;
-    int lo = INT_MAX, hi = -1;
-    for (std::size_t k = 0; k < indices.size(); ++k) {
-        spec.tangents[static_cast<std::size_t>(indices[k])] = canonical(tangents[k]);
-        lo = std::min(lo, indices[k]);
-        hi = std::max(hi, indices[k]);
-    }
-    if (hi < 0)
-        return;
-    resolvePoints(row, lo, hi);
-    emit pointsChanged(id, lo, hi);
+    assignAt(id, &engine::CurveSpec::tangents, indices, tangents);
 }
 
 void Document::insertPoints(CurveId id, std::span<const PointRun> runs)

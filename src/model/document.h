@@ -109,6 +109,9 @@ private:
     [[nodiscard]] int requireRow(CurveId id) const;  // asserts; -1 in release builds if missing
     template <typename T>
     void setAttribute(CurveId id, T CurveData::*field, T value, CurveChange change);
+    // Points or tangents at `indices` take `values`; the curve re-solves the range they span.
+    void assignAt(CurveId id, std::vector<engine::Vec3> engine::CurveSpec::*list, std::span<const int> indices,
+                  std::span<const engine::Vec3> values);
     void resolveAll(int row);
     void resolvePoints(int row, int firstPoint, int lastPoint);
 
