@@ -1,6 +1,7 @@
 // Every export format round-trips through an independent reader, against the engine's geometry:
 //  - SVG parsed back (QXmlStreamReader): path commands reproduce the Bézier control points to 1e-9
-//    in document units, width/height carry the units and match the viewBox; rendered by librsvg
+//    in document units, width/height carry the units and match the viewBox; it is valid SVG 1.1
+//    (xmllint against the W3C DTD); rendered by librsvg
 //    (rsvg-convert) it matches the program's own PNG pixel by pixel within a small tolerance;
 //  - PDF: pdfinfo reports the requested page size; pdftoppm's rendering has the curve where it
 //    belongs at true scale;
@@ -171,10 +172,19 @@ private slots:
         const model::Project p = sampleProject();
         const QString svgPath = dir.filePath(QStringLiteral("drawing.svg")), rsvgPng = dir.filePath(QStringLiteral("rsvg.png"));
         QVERIFY(write(svgPath, exported(p, io::ExportFormat::Svg)));
+        // valid SVG 1.1: against the W3C DTD, with and without the control points layer
         const QString xmllint = tool(QStringLiteral("xmllint"), "libxml2-utils");
+        const QString dtd = QStringLiteral("/usr/share/xml/w3c-sgml-lib/schema/dtd/REC-SVG11-20110816/svg11.dtd");
+        QVERIFY2(QFile::exists(dtd), "the SVG 1.1 DTD is missing (Debian: w3c-sgml-lib)");
+        io::ExportOptions controls;
+        controls.controlPoints = true;
+        const QString withControls = dir.filePath(QStringLiteral("controls.svg"));
+        QVERIFY(write(withControls, exported(p, io::ExportFormat::Svg, controls)));
         int code = -1;
-        const QByteArray lint = run(xmllint, {QStringLiteral("--noout"), svgPath}, &code);
-        QVERIFY2(code == 0, lint.constData());
+        for (const QString& file : {svgPath, withControls}) {
+            const QByteArray lint = run(xmllint, {QStringLiteral("--noout"), QStringLiteral("--dtdvalid"), dtd, file}, &code);
+            QVERIFY2(code == 0, lint.constData());
+        }
         const QString rsvg = tool(QStringLiteral("rsvg-convert"), "librsvg2-bin");
         const QByteArray rsvgOut = run(rsvg, {QStringLiteral("--dpi-x"), QStringLiteral("200"), QStringLiteral("--dpi-y"),
                                               QStringLiteral("200"), QStringLiteral("-b"), QStringLiteral("white"),
