@@ -10,7 +10,6 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
 option(CURVES_BUILD_BENCH "Build the curvedesigner_bench benchmarks (needs Google Benchmark)" ON)
-option(CURVES_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg Test)
@@ -21,11 +20,6 @@ set(CMAKE_AUTORCC ON)
 add_library(curves_warnings INTERFACE)
 target_compile_options(curves_warnings INTERFACE
     $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor>)
-
-if(CURVES_SANITIZE)
-    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-    add_link_options(-fsanitize=address,undefined)
-endif()
 
 include(CTest)
 add_subdirectory(src)

@@ -1,6 +1,7 @@
 # The application: the command line (curves_cli), the window and its panels (curves_app), and a
 # thin executable. The libraries let tests run the command line in-process and drive the window.
 add_library(curves_cli STATIC cli.cpp)
+add_library(curves::cli ALIAS curves_cli)
 target_include_directories(curves_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(curves_cli PUBLIC curves::io PRIVATE curves_warnings)
 target_compile_definitions(curves_cli PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)
@@ -18,12 +19,13 @@ add_library(curves_app STATIC
     panels/properties_panel.cpp
     ${PROJECT_SOURCE_DIR}/resources/curvedesigner.qrc
 )
+add_library(curves::app ALIAS curves_app)
 set_target_properties(curves_app PROPERTIES AUTOUIC_SEARCH_PATHS ${PROJECT_SOURCE_DIR}/ui)
 target_include_directories(curves_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(curves_app PUBLIC curves::view curves::io Qt6::Widgets Qt6::PrintSupport PRIVATE curves_warnings)
 target_compile_definitions(curves_app PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)
 
 qt_add_executable(curvedesigner main.cpp)
-target_link_libraries(curvedesigner PRIVATE curves_cli curves_app curves_warnings)
+target_link_libraries(curvedesigner PRIVATE curves::cli curves::app curves_warnings)
 target_compile_definitions(curvedesigner PRIVATE CURVES_VERSION="${PROJECT_VERSION}")
 install(TARGETS curvedesigner RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

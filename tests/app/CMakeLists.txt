@@ -6,4 +6,4 @@ target_compile_definitions(tst_cli PRIVATE
 add_dependencies(tst_cli curvedesigner)
 
 # The window, driven through its widgets offscreen.
-curves_add_test(tst_main_window SOURCES tst_main_window.cpp LIBS curves_app)
+curves_add_test(tst_main_window SOURCES tst_main_window.cpp LIBS curves::app)
