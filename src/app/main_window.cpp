@@ -73,6 +73,7 @@ MainWindow::MainWindow(QWidget* parent)
         m_zoom->setText(tr("Zoom %1%").arg(percent, 0, 'g', 4));
     });
     connect(m_scene, &view::CurveScene::contextMenuWanted, this, &MainWindow::showContextMenu);
+    connect(m_scene, &view::CurveScene::message, this, [this](const QString& text) { statusBar()->showMessage(text, 5000); });
     newDocument();
 }
 

@@ -7,6 +7,7 @@ add_library(curves_model STATIC
     editor_points.cpp
     editor_properties.cpp
     kind_names.cpp
+    point_drag.cpp
     project.cpp
     curve_list_model.cpp
     point_table_model.cpp

@@ -76,7 +76,6 @@ void Document::reset(Project project)
 {
     emit modelAboutToBeReset();
     m_undoStack.clear();
-    m_nextId = 1;
     for (CurveData& c : project.curves)
         c.id = allocateId();
     m_project = std::move(project);

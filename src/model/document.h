@@ -59,7 +59,8 @@ public:
     [[nodiscard]] QUndoStack& undoStack() noexcept { return m_undoStack; }
     [[nodiscard]] const QUndoStack& undoStack() const noexcept { return m_undoStack; }
 
-    // New or opened document: fresh ids 1..n, an empty undo stack, modelReset().
+    // New or opened document: fresh ids (never one an earlier document had, so nothing that held
+    // an old id can mistake a new curve for it), an empty undo stack, modelReset().
     void reset(Project project);
     [[nodiscard]] CurveId allocateId() noexcept { return CurveId{m_nextId++}; }
 

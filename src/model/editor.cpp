@@ -106,7 +106,7 @@ bool Editor::moveCurve(CurveId id, int toRow)
 
 bool Editor::setStyle(CurveId id, const CurveStyle& style)
 {
-    const CurveData* c = m_document.curve(id);
+    const CurveData* c = editable(id);
     if (!c || c->style == style)
         return false;
     const QString text = c->style.color != style.color ? tr("Set color of %1").arg(c->name)

@@ -1,15 +1,19 @@
 #pragma once
 // The only write API for views, panels and the command line: every method builds commands and
 // pushes them on the document's undo stack, with the text the History panel shows. Edits of a
-// locked curve's geometry are refused (false / nothing). Gestures: a drag or slider asks for
-// beginGesture() once and passes the id with every move, so the whole gesture is one undo step.
+// locked curve's geometry or stroke are refused (false / nothing). A drag of points is a PointDrag, pushed
+// once when it ends; a slider asks for beginGesture() once and passes the id with every step, so
+// its moves merge into one undo step.
 
 #include "model/document.h"
 
+#include <memory>
 #include <optional>
 #include <vector>
 
 namespace curves::model {
+
+class PointDrag;
 
 class Editor {
 public:
@@ -33,9 +37,12 @@ public:
     bool appendPoint(CurveId id, const engine::Vec3& p);
     bool insertPoint(CurveId id, int index, const engine::Vec3& p);
     std::optional<int> insertPointOnCurve(CurveId id, int segment, double t);
-    bool movePoints(CurveId id, std::vector<int> indices, std::vector<engine::Vec3> to, quint64 gesture);
+    bool movePoints(CurveId id, std::vector<int> indices, std::vector<engine::Vec3> to);
     bool setPointCoordinates(CurveId id, int index, const engine::Vec3& p);
-    bool moveTangent(CurveId id, int index, const engine::Vec3& tangent, quint64 gesture);
+    bool moveTangent(CurveId id, int index, const engine::Vec3& tangent);
+    // A live drag (model/point_drag.h), or nothing for a locked curve or bad indices.
+    [[nodiscard]] std::unique_ptr<PointDrag> beginPointDrag(CurveId id, std::vector<int> indices);
+    [[nodiscard]] std::unique_ptr<PointDrag> beginTangentDrag(CurveId id, int index);
     bool deletePoints(CurveId id, std::vector<int> indices);
 
     // options (editor_properties.cpp)

@@ -8,6 +8,7 @@
 #include "model/commands/move_points_command.h"
 #include "model/commands/remove_points_command.h"
 #include "model/commands/set_spec_command.h"
+#include "model/point_drag.h"
 #include "model/macro_guard.h"
 
 #include <QCoreApplication>
@@ -71,6 +72,11 @@ std::vector<int> expandedForBezier(const engine::CurveSpec& spec, const std::vec
     return out;
 }
 
+bool validIndices(std::size_t size, const std::vector<int>& indices)
+{
+    return std::all_of(indices.begin(), indices.end(), [size](int i) { return i >= 0 && std::size_t(i) < size; });
+}
+
 }  // namespace
 
 bool Editor::appendPoint(CurveId id, const Vec3& p)
@@ -132,50 +138,64 @@ std::optional<int> Editor::insertPointOnCurve(CurveId id, int segment, double t)
                                   insertion.spec.points[static_cast<std::size_t>(base + 5) % insertion.spec.points.size()]};
     const MacroGuard macro(m_document.undoStack(), text);
     m_document.undoStack().push(new MovePointsCommand(m_document, id, MovePointsCommand::Target::Points, controls,
-                                                      moved, 0, text));
+                                                      moved, text));
     PointRun run{base + 2, {insertion.spec.points.begin() + base + 2, insertion.spec.points.begin() + base + 5}, {}};
     m_document.undoStack().push(new InsertPointsCommand(m_document, id, {run}, text));
     return insertion.index;
 }
 
-bool Editor::movePoints(CurveId id, std::vector<int> indices, std::vector<Vec3> to, quint64 gesture)
+bool Editor::movePoints(CurveId id, std::vector<int> indices, std::vector<Vec3> to)
 {
     const CurveData* c = editable(id);
-    if (!c || indices.empty() || indices.size() != to.size())
+    if (!c || indices.empty() || indices.size() != to.size() || !validIndices(c->spec.points.size(), indices))
         return false;
-    const int n = static_cast<int>(c->spec.points.size());
-    for (std::size_t k = 0; k < indices.size(); ++k) {
-        if (indices[k] < 0 || indices[k] >= n)
-            return false;
-        if (c->spec.dimension == 2)
-            to[k].z() = 0.0;
-    }
     const QString text = pointsText("Move point %1", "Move %1 points", indices);
     m_document.undoStack().push(new MovePointsCommand(m_document, id, MovePointsCommand::Target::Points,
-                                                      std::move(indices), std::move(to), gesture, text));
+                                                      std::move(indices), std::move(to), text));
     return true;
 }
 
 bool Editor::setPointCoordinates(CurveId id, int index, const Vec3& p)
 {
     const CurveData* c = editable(id);
-    if (!c || index < 0 || index >= static_cast<int>(c->spec.points.size()))
+    if (!c || !validIndices(c->spec.points.size(), {index}))
         return false;
-    const Vec3 point = c->spec.dimension == 2 ? Vec3(p.x(), p.y(), 0.0) : p;
     m_document.undoStack().push(new MovePointsCommand(m_document, id, MovePointsCommand::Target::Points, {index},
-                                                      {point}, 0, tr("Set point %1").arg(index)));
+                                                      {p}, tr("Set point %1").arg(index)));
     return true;
 }
 
-bool Editor::moveTangent(CurveId id, int index, const Vec3& tangent, quint64 gesture)
+bool Editor::moveTangent(CurveId id, int index, const Vec3& tangent)
 {
     const CurveData* c = editable(id);
-    if (!c || index < 0 || index >= static_cast<int>(c->spec.tangents.size()))
+    if (!c || !validIndices(c->spec.tangents.size(), {index}))
         return false;
-    const Vec3 m = c->spec.dimension == 2 ? Vec3(tangent.x(), tangent.y(), 0.0) : tangent;
     m_document.undoStack().push(new MovePointsCommand(m_document, id, MovePointsCommand::Target::Tangents, {index},
-                                                      {m}, gesture, tr("Set tangent %1").arg(index)));
+                                                      {tangent}, tr("Set tangent %1").arg(index)));
     return true;
+}
+
+std::unique_ptr<PointDrag> Editor::beginPointDrag(CurveId id, std::vector<int> indices)
+{
+    const CurveData* c = editable(id);
+    if (!c || indices.empty() || !validIndices(c->spec.points.size(), indices))
+        return nullptr;
+    const QString text = pointsText("Move point %1", "Move %1 points", indices);
+    std::vector<Vec3> here;
+    for (int i : indices)
+        here.push_back(c->spec.points[static_cast<std::size_t>(i)]);
+    return std::make_unique<PointDrag>(m_document, std::make_unique<MovePointsCommand>(
+        m_document, id, MovePointsCommand::Target::Points, std::move(indices), std::move(here), text));
+}
+
+std::unique_ptr<PointDrag> Editor::beginTangentDrag(CurveId id, int index)
+{
+    const CurveData* c = editable(id);
+    if (!c || !validIndices(c->spec.tangents.size(), {index}))
+        return nullptr;
+    return std::make_unique<PointDrag>(m_document, std::make_unique<MovePointsCommand>(
+        m_document, id, MovePointsCommand::Target::Tangents, std::vector<int>{index},
+        std::vector<Vec3>{c->spec.tangents[static_cast<std::size_t>(index)]}, tr("Set tangent %1").arg(index)));
 }
 
 bool Editor::deletePoints(CurveId id, std::vector<int> indices)

@@ -127,7 +127,7 @@ bool PointTableModel::setData(const QModelIndex& index, const QVariant& value, i
     const auto row = static_cast<std::size_t>(index.row());
     engine::Vec3 p = tangent ? c->spec.tangents[row] : c->spec.points[row];
     p[index.column() % dims] = v;
-    return tangent ? m_editor.moveTangent(m_curve, index.row(), p, 0)
+    return tangent ? m_editor.moveTangent(m_curve, index.row(), p)
                    : m_editor.setPointCoordinates(m_curve, index.row(), p);
 }
 

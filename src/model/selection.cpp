@@ -15,7 +15,11 @@ void normalize(std::vector<int>& v)
 Selection::Selection(const Document& document, QObject* parent) : QObject(parent), m_document(document)
 {
     connect(&document, &Document::modelReset, this, [this] {
-        setCurrentCurve(m_document.curveCount() > 0 ? m_document.curveAt(0).id : CurveId{});
+        // a new document: nothing of the old selection survives, and everyone hears of it
+        m_current = m_document.curveCount() > 0 ? m_document.curveAt(0).id : CurveId{};
+        m_points.clear();
+        emit currentCurveChanged(m_current);
+        emit pointsSelectionChanged();
     });
     connect(&document, &Document::curveRemoved, this, [this](CurveId id, int row) {
         if (id != m_current)

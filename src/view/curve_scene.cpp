@@ -2,11 +2,13 @@
 
 #include "engine/analysis.h"
 #include "view/curve_path_item.h"
+#include "model/point_drag.h"
 #include "view/scene_coordinates.h"
 
 #include <QGraphicsRectItem>
 #include <QGraphicsSceneContextMenuEvent>
 #include <QGraphicsSceneMouseEvent>
+#include <QGraphicsView>
 #include <QKeyEvent>
 
 #include <cmath>
@@ -21,6 +23,12 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
     m_handles = new HandlesItem(document, selection);
     QGraphicsScene::addItem(m_handles);
     using model::Document;
+    // a drag ends before its curve or document goes (so it can still put its points back)
+    connect(&document, &Document::modelAboutToBeReset, this, &CurveScene::cancelGesture);
+    connect(&document, &Document::curveAboutToBeRemoved, this, [this](model::CurveId id) {
+        if (m_drag.live && m_drag.live->curve() == id)
+            cancelGesture();
+    });
     connect(&document, &Document::modelReset, this, &CurveScene::rebuildItems);
     connect(&document, &Document::curveInserted, this, [this](model::CurveId id) {
         addItem(id);
@@ -188,58 +196,67 @@ void CurveScene::beginHandleDrag(const HandleRef& handle, const QPointF& pos, Qt
     m_drag = {};
     m_drag.active = true;
     m_drag.handle = handle;
-    m_drag.gesture = m_editor.beginGesture();
     m_drag.pressPos = pos;
     if (handle.kind == HandleRef::Kind::Point) {
-        m_drag.indices = m_selection.points();
+        std::vector<int> indices = m_selection.points();
         // the grabbed point first: it is the one that snaps
-        std::erase(m_drag.indices, handle.index);
-        m_drag.indices.insert(m_drag.indices.begin(), handle.index);
-        for (int i : m_drag.indices)
-            m_drag.starts.push_back(c->spec.points[std::size_t(i)]);
+        std::erase(indices, handle.index);
+        indices.insert(indices.begin(), handle.index);
+        m_drag.live = m_editor.beginPointDrag(c->id, std::move(indices));
     } else {
-        m_drag.indices = {handle.index};
-        m_drag.starts = {c->spec.tangents[std::size_t(handle.index)]};
+        m_drag.live = m_editor.beginTangentDrag(c->id, handle.index);
     }
+    if (!m_drag.live)
+        refuseDrag(*c);
+}
+
+void CurveScene::refuseDrag(const model::CurveData& curve)
+{
+    m_drag.refused = true;
+    for (QGraphicsView* view : views())
+        view->viewport()->setCursor(Qt::ForbiddenCursor);
+    emit message(tr("%1 is locked: unlock it in the Curves panel to edit it").arg(curve.name));
 }
 
 void CurveScene::dragTo(const QPointF& pos, Qt::KeyboardModifiers modifiers)
 {
-    const model::CurveId id = m_handles->curve();
-    const model::CurveData* c = m_document.curve(id);
-    if (!c || c->locked)
+    model::PointDrag* live = m_drag.live.get();
+    const model::CurveData* c = live ? m_document.curve(live->curve()) : nullptr;
+    if (!c)
         return;
+    const std::vector<engine::Vec3>& starts = live->starts();
     if (m_drag.handle.kind == HandleRef::Kind::Tangent) {
         const engine::Vec3& p = c->spec.points[std::size_t(m_drag.handle.index)];
-        const QPointF knob = snapped(HandlesItem::tangentKnob(p, m_drag.starts.front()) + (pos - m_drag.pressPos), modifiers);
-        const engine::Vec3 m = 3.0 * (fromScene(knob, p.z() + m_drag.starts.front().z() / 3.0) - p);
-        m_editor.moveTangent(id, m_drag.handle.index, m, m_drag.gesture);
+        const QPointF knob = snapped(HandlesItem::tangentKnob(p, starts.front()) + (pos - m_drag.pressPos), modifiers);
+        live->moveTo({3.0 * (fromScene(knob, p.z() + starts.front().z() / 3.0) - p)});
         return;
     }
     // the grabbed point snaps; the others keep their offsets to it
-    const QPointF grabbed = toScene(m_drag.starts.front());
+    const QPointF grabbed = toScene(starts.front());
     const QPointF delta = snapped(grabbed + (pos - m_drag.pressPos), modifiers) - grabbed;
     std::vector<engine::Vec3> to;
-    to.reserve(m_drag.starts.size());
-    for (const engine::Vec3& start : m_drag.starts)
+    to.reserve(starts.size());
+    for (const engine::Vec3& start : starts)
         to.push_back(fromScene(toScene(start) + delta, start.z()));
-    m_editor.movePoints(id, m_drag.indices, std::move(to), m_drag.gesture);
+    live->moveTo(std::move(to));
+}
+
+void CurveScene::endDrag(bool commit)
+{
+    if (m_drag.band)
+        delete m_drag.bandItem;
+    if (m_drag.live && commit)
+        m_drag.live->commit();
+    if (m_drag.refused)
+        for (QGraphicsView* view : views())
+            view->viewport()->unsetCursor();
+    m_drag = {};  // an uncommitted drag cancels itself: the undo stack is as it was
 }
 
 void CurveScene::cancelGesture()
 {
-    if (!m_drag.active)
-        return;
-    if (m_drag.band) {
-        delete m_drag.bandItem;
-    } else if (const model::CurveData* c = m_document.curve(m_handles->curve()); c && !c->locked) {
-        // back to the start under the same gesture: the merged entry becomes obsolete and vanishes
-        if (m_drag.handle.kind == HandleRef::Kind::Tangent)
-            m_editor.moveTangent(c->id, m_drag.handle.index, m_drag.starts.front(), m_drag.gesture);
-        else
-            m_editor.movePoints(c->id, m_drag.indices, m_drag.starts, m_drag.gesture);
-    }
-    m_drag = {};
+    if (m_drag.active)
+        endDrag(false);
 }
 
 void CurveScene::addPointAt(const QPointF& pos, Qt::KeyboardModifiers modifiers)
@@ -259,9 +276,8 @@ void CurveScene::addPointAt(const QPointF& pos, Qt::KeyboardModifiers modifiers)
 void CurveScene::finishBand(const QPointF& pos)
 {
     const QRectF rect = QRectF(m_drag.pressPos, pos).normalized();
-    delete m_drag.bandItem;
     const bool additive = m_drag.additive;
-    m_drag = {};
+    endDrag(false);
     m_selection.selectPoints(m_handles->pointsIn(rect), additive ? model::Selection::Mode::Add : model::Selection::Mode::Replace);
 }
 
@@ -322,7 +338,7 @@ void CurveScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* event)
         if (m_drag.band)
             finishBand(event->scenePos());
         else
-            m_drag = {};
+            endDrag(true);
         event->accept();
         return;
     }
@@ -359,11 +375,15 @@ void CurveScene::nudgeSelection(double dx, double dy)
     std::vector<engine::Vec3> to;
     for (int i : m_selection.points())
         to.push_back(c->spec.points[std::size_t(i)] + engine::Vec3(dx, dy, 0));
-    m_editor.movePoints(c->id, m_selection.points(), std::move(to), m_editor.beginGesture());
+    m_editor.movePoints(c->id, m_selection.points(), std::move(to));
 }
 
 void CurveScene::keyPressEvent(QKeyEvent* event)
 {
+    if (m_drag.active && event->key() != Qt::Key_Escape) {
+        event->accept();  // while a drag goes on, no key edits its curve under it
+        return;
+    }
     const double step = m_gridStep * ((event->modifiers() & Qt::ShiftModifier) ? 10.0 : 1.0);
     switch (event->key()) {
     case Qt::Key_Escape:

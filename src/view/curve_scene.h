@@ -12,9 +12,14 @@
 
 #include <QGraphicsScene>
 
+#include <memory>
 #include <unordered_map>
 
 class QGraphicsRectItem;
+
+namespace curves::model {
+class PointDrag;
+}
 
 namespace curves::view {
 
@@ -61,6 +66,7 @@ public:
 
 signals:
     void cursorMoved(const QPointF& documentPos);
+    void message(const QString& text);  // for the status bar: why something did not happen
     void contextMenuWanted(const QPoint& screenPos, curves::model::CurveId curve, int pointIndex, int segment, double t);
 
 protected:
@@ -75,11 +81,10 @@ private:
     struct Drag {
         bool active = false;
         bool band = false;
+        bool refused = false;  // a locked curve: the press is held, nothing moves
         HandleRef handle;
-        quint64 gesture = 0;
         QPointF pressPos;
-        std::vector<int> indices;
-        std::vector<engine::Vec3> starts;  // points, or the one tangent
+        std::unique_ptr<model::PointDrag> live;  // points or a tangent, off the undo stack until release
         QGraphicsRectItem* bandItem = nullptr;
         bool additive = false;
     };
@@ -90,7 +95,9 @@ private:
     void onCurrentCurveChanged(model::CurveId id);
     [[nodiscard]] QPointF snapped(const QPointF& scenePos, Qt::KeyboardModifiers modifiers) const;
     void beginHandleDrag(const HandleRef& handle, const QPointF& pos, Qt::KeyboardModifiers modifiers);
+    void refuseDrag(const model::CurveData& curve);
     void dragTo(const QPointF& pos, Qt::KeyboardModifiers modifiers);
+    void endDrag(bool commit);  // release (commit) or Escape, a tool change, a new document
     void addPointAt(const QPointF& pos, Qt::KeyboardModifiers modifiers);
     void finishBand(const QPointF& pos);
 

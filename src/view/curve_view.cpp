@@ -200,6 +200,17 @@ void CurveView::mouseReleaseEvent(QMouseEvent* event)
     QGraphicsView::mouseReleaseEvent(event);
 }
 
+bool CurveView::event(QEvent* event)
+{
+    // during a drag the keyboard belongs to the drag: no shortcut (Undo, Delete, ...) may change
+    // the document under it; Escape reaches the scene and cancels
+    if (event->type() == QEvent::ShortcutOverride && m_scene->isDragging()) {
+        event->accept();
+        return true;
+    }
+    return QGraphicsView::event(event);
+}
+
 void CurveView::keyPressEvent(QKeyEvent* event)
 {
     if (event->key() == Qt::Key_Space && !event->isAutoRepeat()) {

@@ -7,3 +7,4 @@ add_dependencies(tst_cli curvedesigner)
 
 # The window, driven through its widgets offscreen.
 curves_add_test(tst_main_window SOURCES tst_main_window.cpp LIBS curves::app)
+curves_add_test(tst_window_consistency SOURCES tst_window_consistency.cpp LIBS curves::app)

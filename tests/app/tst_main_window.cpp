@@ -13,6 +13,7 @@
 #include "app/panels/properties_panel.h"
 #include "io/project_file.h"
 #include "support/bad_files.h"
+#include "support/gui_support.h"
 #include "view/curve_scene.h"
 #include "view/curve_view.h"
 #include "view/scene_coordinates.h"
@@ -41,46 +42,11 @@
 using namespace curves;
 using engine::Vec3;
 
-namespace {
-
-const QString examples = QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/");
-
-QPoint toViewport(app::MainWindow& w, const Vec3& p)
-{
-    return w.canvas()->mapFromScene(view::toScene(p));
-}
-
-void send(QWidget* target, QEvent::Type type, const QPoint& pos, Qt::MouseButton button, Qt::MouseButtons buttons,
-          Qt::KeyboardModifiers modifiers = Qt::NoModifier)
-{
-    QMouseEvent e(type, QPointF(pos), QPointF(target->mapToGlobal(pos)), button, buttons, modifiers);
-    QApplication::sendEvent(target, &e);
-}
-
-// Press at `from`, move in steps to `to` with the button held, release (unless `release` is false).
-void drag(QWidget* viewport, const QPoint& from, const QPoint& to, int steps = 10, bool release = true)
-{
-    send(viewport, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
-    for (int k = 1; k <= steps; ++k)
-        send(viewport, QEvent::MouseMove, from + (to - from) * k / steps, Qt::NoButton, Qt::LeftButton);
-    if (release)
-        send(viewport, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
-}
-
-// Answers the next modal message box with `button`, remembering its text.
-void answerNextMessageBox(QMessageBox::StandardButton button, QString* text = nullptr)
-{
-    QTimer::singleShot(0, [button, text] {
-        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-        if (!box)
-            return;
-        if (text)
-            *text = box->text();
-        box->button(button)->click();
-    });
-}
-
-}  // namespace
+using curves::test::answerNextMessageBox;
+using curves::test::drag;
+using curves::test::send;
+using curves::test::toViewport;
+const QString examples = curves::test::examplesDir;
 
 class MainWindowTest final : public QObject {
     Q_OBJECT
@@ -242,7 +208,7 @@ private slots:
         const QString path = dir.filePath(QStringLiteral("pebble.curves"));
         QVERIFY(QFile::copy(examples + QStringLiteral("closed-natural.curves"), path));
         QVERIFY(window->openFile(path));
-        window->editor().movePoints(curve(0).id, {0}, {Vec3(1, 1, 0)}, 0);
+        window->editor().movePoints(curve(0).id, {0}, {Vec3(1, 1, 0)});
         answerNextMessageBox(QMessageBox::Cancel);
         QVERIFY(!window->close());
         QVERIFY(window->isVisible());
@@ -255,7 +221,7 @@ private slots:
     void discardingClosesWithoutSaving()
     {
         open(QStringLiteral("closed-natural.curves"));
-        window->editor().movePoints(curve(0).id, {0}, {Vec3(5, 5, 0)}, 0);
+        window->editor().movePoints(curve(0).id, {0}, {Vec3(5, 5, 0)});
         answerNextMessageBox(QMessageBox::Discard);
         QVERIFY(window->close());
     }
@@ -276,7 +242,7 @@ private slots:
     void anUnsolvableCurveIsExplainedInTheStatusBarAndProperties()
     {
         open(QStringLiteral("chapter-function-spline.curves"));
-        window->editor().movePoints(curve(0).id, {2}, {Vec3(1, 0, 0)}, 0);
+        window->editor().movePoints(curve(0).id, {2}, {Vec3(1, 0, 0)});
         auto* status = window->findChild<QLabel*>(QStringLiteral("statusDiagnostics"));
         QCOMPARE(status->text(), QStringLiteral("Clamped spline cannot be drawn: points[2]: x must increase (x[1] = 2, x[2] = 1)"));
         QVERIFY(window->propertiesPanel()->diagnostics()->text().contains(QStringLiteral("x must increase")));

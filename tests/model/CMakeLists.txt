@@ -1,6 +1,6 @@
 foreach(test
         tst_commands
-        tst_drag_merging
+        tst_point_drag
         tst_random_edits
         tst_item_models
         tst_selection)

@@ -90,10 +90,10 @@ private slots:
     {
         QSignalSpy changed(&doc, &Document::pointsChanged);
         QSignalSpy geometry(&doc, &Document::geometryChanged);
-        checkUndoRedo(doc, [&] { editor.movePoints(natural, {2}, {Vec3(1, 2, 0)}, 0); }, QStringLiteral("Move point 2"));
+        checkUndoRedo(doc, [&] { editor.movePoints(natural, {2}, {Vec3(1, 2, 0)}); }, QStringLiteral("Move point 2"));
         QCOMPARE(changed.first().at(1).toInt(), 2);
         QCOMPARE(geometry.first().at(2).toInt(), 5);  // natural: the whole curve re-solves
-        checkUndoRedo(doc, [&] { editor.movePoints(natural, {1, 3, 4}, {Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(2, 2, 0)}, 0); },
+        checkUndoRedo(doc, [&] { editor.movePoints(natural, {1, 3, 4}, {Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(2, 2, 0)}); },
                       QStringLiteral("Move 3 points"));
         checkUndoRedo(doc, [&] { editor.setPointCoordinates(natural, 0, Vec3(-3, 4, 0)); }, QStringLiteral("Set point 0"));
         QSignalSpy insertedPoints(&doc, &Document::pointsInserted);
@@ -107,7 +107,7 @@ private slots:
     {
         const CurveId cr = editor.addCurve(CurveKind::CatmullRom, zigzag(20));
         QSignalSpy geometry(&doc, &Document::geometryChanged);
-        editor.movePoints(cr, {10}, {Vec3(100, 40, 0)}, 0);
+        editor.movePoints(cr, {10}, {Vec3(100, 40, 0)});
         QCOMPARE(geometry.count(), 1);
         QCOMPARE(geometry.first().at(1).toInt(), 8);  // segments 8..11
         QCOMPARE(geometry.first().at(2).toInt(), 4);
@@ -149,7 +149,7 @@ private slots:
     void tangentsAndPropertiesAreUndoable()
     {
         const CurveId h = editor.addCurve(makeCurve(CurveKind::Hermite, zigzag(4)));
-        checkUndoRedo(doc, [&] { editor.moveTangent(h, 1, Vec3(0, 3, 0), 0); }, QStringLiteral("Set tangent 1"));
+        checkUndoRedo(doc, [&] { editor.moveTangent(h, 1, Vec3(0, 3, 0)); }, QStringLiteral("Set tangent 1"));
         checkUndoRedo(doc, [&] { editor.setClosed(natural, true); }, QStringLiteral("Close Curve 1"));
         checkUndoRedo(doc, [&] { editor.setParameterization(natural, engine::Parameterization::Chordal); },
                       QStringLiteral("Set parameterization to chordal"));
@@ -201,7 +201,7 @@ private slots:
     {
         editor.setLocked(natural, true);
         const int count = doc.undoStack().count();
-        QVERIFY(!editor.movePoints(natural, {0}, {Vec3(9, 9, 0)}, 0));
+        QVERIFY(!editor.movePoints(natural, {0}, {Vec3(9, 9, 0)}));
         QVERIFY(!editor.appendPoint(natural, Vec3(9, 9, 0)));
         QVERIFY(!editor.deletePoints(natural, {0}));
         QVERIFY(!editor.convertKind(natural, CurveKind::Bezier));
@@ -213,7 +213,7 @@ private slots:
     void anUnsolvableEditIsKeptAndExplained()
     {
         const CurveId f = editor.addCurve(makeCurve(CurveKind::Function, zigzag(5)));
-        QVERIFY(editor.movePoints(f, {2}, {Vec3(-5, 0, 0)}, 0));  // x no longer increases
+        QVERIFY(editor.movePoints(f, {2}, {Vec3(-5, 0, 0)}));  // x no longer increases
         QVERIFY(!doc.solved(f));
         QCOMPARE(QString::fromStdString(doc.problem(f)->describe()), QStringLiteral("points[2]: x must increase (x[1] = 10, x[2] = -5)"));
         doc.undoStack().undo();

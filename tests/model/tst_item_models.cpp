@@ -55,12 +55,13 @@ private slots:
         QVERIFY(model.setData(model.index(0), QStringLiteral("Renamed"), Qt::EditRole));
         QVERIFY(model.setData(model.index(0), false, CurveListModel::VisibleRole));
         QVERIFY(model.setData(model.index(1), true, CurveListModel::LockedRole));
-        QVERIFY(model.setData(model.index(1), QColor(Qt::green), CurveListModel::ColorRole));
+        QVERIFY(!model.setData(model.index(1), QColor(Qt::green), CurveListModel::ColorRole));  // locked
+        QVERIFY(model.setData(model.index(0), QColor(Qt::green), CurveListModel::ColorRole));
         QCOMPARE(doc.undoStack().count(), 4);
         QCOMPARE(doc.curveAt(0).name, QStringLiteral("Renamed"));
         QVERIFY(!doc.curveAt(0).visible);
         doc.undoStack().undo();
-        QCOMPARE(model.data(model.index(1), CurveListModel::ColorRole).value<QColor>(), CurveStyle().color);
+        QCOMPARE(model.data(model.index(0), CurveListModel::ColorRole).value<QColor>(), CurveStyle().color);
     }
 
     void curveListShowsWhyACurveCannotBeDrawn()
@@ -89,7 +90,7 @@ private slots:
         editor.deletePoints(a, {0, 2});
         QCOMPARE(model.rowCount(), 4);
         QSignalSpy changed(&model, &QAbstractItemModel::dataChanged);
-        editor.movePoints(a, {1}, {Vec3(7, 8, 0)}, 0);
+        editor.movePoints(a, {1}, {Vec3(7, 8, 0)});
         QCOMPARE(changed.count(), 1);
         QCOMPARE(changed.first().at(0).toModelIndex().row(), 1);
         model.setCurve(b);  // Hermite: x, y and the tangent's

@@ -2,6 +2,7 @@
 // document's cached geometry equals a fresh solve of its specs; undoing everything restores the
 // initial project exactly, and redoing everything restores the final one exactly.
 
+#include "model/point_drag.h"
 #include "support/model_support.h"
 
 #include <random>
@@ -37,8 +38,8 @@ private slots:
             const CurveId id = anyCurve();
             const int n = pointCount(id);
             const int before = doc.undoStack().index();
-            switch (pick(16)) {
-            case 0: editor.movePoints(id, {pick(n)}, {Vec3(u(rng), u(rng), 0)}, editor.beginGesture()); break;
+            switch (pick(17)) {
+            case 0: editor.movePoints(id, {pick(n)}, {Vec3(u(rng), u(rng), 0)}); break;
             case 1: editor.setPointCoordinates(id, pick(n), Vec3(u(rng), u(rng), 0)); break;
             case 2: editor.appendPoint(id, Vec3(u(rng), u(rng), 0)); break;
             case 3: editor.insertPoint(id, pick(n + 1), Vec3(u(rng), u(rng), 0)); break;
@@ -50,10 +51,18 @@ private slots:
             case 9: editor.setParameterization(id, engine::allParameterizations[pick(3)]); break;
             case 10: editor.setEndCondition(id, pick(2) == 1, {engine::EndCondition::Type(pick(2)), Vec3(u(rng), u(rng), 0), u(rng)}); break;
             case 11: editor.reverse(id); break;
-            case 12: editor.moveTangent(id, pick(n), Vec3(u(rng), u(rng), 0), 0); break;
+            case 12: editor.moveTangent(id, pick(n), Vec3(u(rng), u(rng), 0)); break;
             case 13: if (doc.curveCount() < 6) editor.addCurve(engine::allCurveKinds[pick(8)], curves::test::zigzag(7)); break;
             case 14: if (doc.curveCount() > 1) editor.removeCurves({id}); break;
             case 15: editor.moveCurve(id, pick(doc.curveCount())); break;
+            case 16:
+                if (auto drag = editor.beginPointDrag(id, {pick(n)})) {
+                    for (int k = 0; k < 3; ++k)
+                        drag->moveTo({Vec3(u(rng), u(rng), 0)});
+                    if (pick(2) == 1)
+                        drag->commit();  // else it cancels as it goes
+                }
+                break;
             }
             applied += doc.undoStack().index() != before ? 1 : 0;
             QVERIFY2(curves::test::geometryIsFresh(doc), qPrintable(QString("after step %1").arg(step)));

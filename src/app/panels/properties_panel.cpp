@@ -115,7 +115,9 @@ void PropertiesPanel::build()
             connect(box, &QDoubleSpinBox::valueChanged, this, [this, atEnd] { commitEnd(atEnd); });
     }
     m_color = new QPushButton(this);
+    m_color->setObjectName(QStringLiteral("strokeColor"));
     m_width = numberBox(0.001, 1000, 3, this);
+    m_width->setObjectName(QStringLiteral("strokeWidth"));
     m_width->setSingleStep(0.05);
     auto* style = new QHBoxLayout;
     style->addWidget(m_color);
@@ -222,7 +224,9 @@ void PropertiesPanel::refresh()
             }
         }
         m_color->setStyleSheet(swatchStyle(c->style.color));
+        m_color->setEnabled(editable);
         m_width->setValue(c->style.width);
+        m_width->setEnabled(editable);
         m_segments->setText(QString::number(engine::segmentCountFor(s)));
         const engine::SpecError* problem = m_document.problem(c->id);
         const engine::PiecewiseCurve* curve = m_document.solved(c->id);

@@ -4,10 +4,7 @@
 namespace curves::model {
 
 enum CommandId : int {
-    MovePointsId = 1,
-    MoveTangentsId,
-    SetPropertiesId,
-    SetStyleId,
+    SetPropertiesId = 1,
 };
 
 }  // namespace curves::model

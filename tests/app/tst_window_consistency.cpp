@@ -1,0 +1,144 @@
+// The window keeps its promises to a new user (issue 9): opening a document resets the selection
+// and every panel; Escape during a drag leaves the undo stack exactly as it was, redo included,
+// and no shortcut edits the curve under a drag; a locked curve says why it does not move and
+// keeps its stroke fields read-only.
+
+#include "app/main_window.h"
+#include "app/panels/points_panel.h"
+#include "app/panels/properties_panel.h"
+#include "support/gui_support.h"
+#include "view/curve_scene.h"
+
+#include <QMenu>
+#include <QPushButton>
+#include <QDoubleSpinBox>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTableView>
+#include <QTest>
+
+using namespace curves;
+using curves::test::drag;
+using curves::test::send;
+using curves::test::toViewport;
+using engine::Vec3;
+
+class WindowConsistency final : public QObject {
+    Q_OBJECT
+
+private:
+    std::unique_ptr<app::MainWindow> window;
+    QWidget* viewport() const { return window->canvas()->viewport(); }
+    QAction* action(const char* name) const { return window->findChild<QAction*>(QLatin1String(name)); }
+    const model::CurveData& curve(int row) const { return window->document().curveAt(row); }
+    QUndoStack& stack() const { return window->document().undoStack(); }
+
+    void open(const QString& name)
+    {
+        QVERIFY(window->openFile(curves::test::examplesDir + name));
+        QTest::qWait(20);  // the fit after opening runs from the event loop
+    }
+
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void init()
+    {
+        window = std::make_unique<app::MainWindow>();
+        window->resize(1300, 850);
+        window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+    }
+
+    void cleanup()
+    {
+        stack().setClean();  // no prompt when the window goes
+        window.reset();
+    }
+
+    void openingAnotherFileResetsTheSelectionAndThePointsTable()
+    {
+        open(QStringLiteral("closed-natural.curves"));
+        QTableView* table = window->pointsPanel()->table();
+        window->selection().selectPoints({2});
+        QCOMPARE(table->selectionModel()->selectedRows().size(), 1);
+        open(QStringLiteral("chapter-catmull-rom.curves"));
+        QCOMPARE(window->selection().currentCurve(), curve(0).id);
+        QVERIFY(window->selection().points().empty());
+        QCOMPARE(table->model()->rowCount(), int(curve(0).spec.points.size()));
+        QVERIFY(table->selectionModel()->selectedRows().isEmpty());
+        // the same through File > Examples
+        window->selection().selectPoints({1});
+        QMenu* examples = window->findChild<QMenu*>(QStringLiteral("menuExamples"));
+        QVERIFY(examples && !examples->actions().isEmpty());
+        examples->actions().front()->trigger();
+        QVERIFY(window->document().curveCount() > 0);
+        QCOMPARE(window->selection().currentCurve(), curve(0).id);
+        QVERIFY(window->selection().points().empty());
+        QCOMPARE(table->model()->rowCount(), int(curve(0).spec.points.size()));
+    }
+
+    void escapeDuringADragKeepsTheRedoHistory()
+    {
+        open(QStringLiteral("closed-natural.curves"));
+        const QPoint from = toViewport(*window, curve(0).spec.points[2]);
+        drag(viewport(), from, from + QPoint(30, 10));
+        stack().undo();
+        QVERIFY(stack().canRedo());
+        const int count = stack().count(), index = stack().index();
+        const Vec3 start = curve(0).spec.points[3];
+        const QPoint grab = toViewport(*window, start);
+        drag(viewport(), grab, grab + QPoint(40, 40), 5, false);
+        QVERIFY(curve(0).spec.points[3] != start);
+        QTest::keyClick(viewport(), Qt::Key_Escape);
+        send(viewport(), QEvent::MouseButtonRelease, grab + QPoint(40, 40), Qt::LeftButton, Qt::NoButton);
+        QCOMPARE(curve(0).spec.points[3], start);
+        QCOMPARE(stack().count(), count);
+        QCOMPARE(stack().index(), index);
+        QVERIFY(stack().canRedo());
+        QVERIFY(!window->isWindowModified());
+    }
+
+    void noShortcutEditsTheCurveDuringADrag()
+    {
+        open(QStringLiteral("closed-natural.curves"));
+        window->editor().setPointCoordinates(curve(0).id, 0, Vec3(1, 1, 0));
+        window->canvas()->setFocus();
+        const QPoint grab = toViewport(*window, curve(0).spec.points[3]);
+        drag(viewport(), grab, grab + QPoint(20, 0), 3, false);
+        const std::size_t points = curve(0).spec.points.size();
+        QTest::keyClick(window->canvas(), Qt::Key_Z, Qt::ControlModifier);
+        QTest::keyClick(window->canvas(), Qt::Key_Delete);
+        QCOMPARE(stack().index(), 1);  // the earlier edit is not undone under the drag
+        QCOMPARE(curve(0).spec.points.size(), points);
+        send(viewport(), QEvent::MouseButtonRelease, grab + QPoint(20, 0), Qt::LeftButton, Qt::NoButton);
+        QCOMPARE(stack().count(), 2);
+        QTest::keyClick(window->canvas(), Qt::Key_Z, Qt::ControlModifier);  // after it, shortcuts work again
+        QCOMPARE(stack().index(), 1);
+    }
+
+    void aLockedCurveSaysWhyItDoesNotMoveAndItsStrokeIsReadOnly()
+    {
+        open(QStringLiteral("chapter-catmull-rom.curves"));
+        window->editor().setLocked(curve(0).id, true);
+        const QPoint from = toViewport(*window, curve(0).spec.points[1]);
+        drag(viewport(), from, from + QPoint(40, 40), 4, false);
+        QCOMPARE(viewport()->cursor().shape(), Qt::ForbiddenCursor);
+        QVERIFY(window->statusBar()->currentMessage().contains(QStringLiteral("locked")));
+        send(viewport(), QEvent::MouseButtonRelease, from + QPoint(40, 40), Qt::LeftButton, Qt::NoButton);
+        QVERIFY(viewport()->cursor().shape() != Qt::ForbiddenCursor);
+        auto* width = window->propertiesPanel()->findChild<QDoubleSpinBox*>(QStringLiteral("strokeWidth"));
+        auto* color = window->propertiesPanel()->findChild<QPushButton*>(QStringLiteral("strokeColor"));
+        QVERIFY(width && color);
+        QVERIFY(!width->isEnabled());
+        QVERIFY(!color->isEnabled());
+        model::CurveStyle style = curve(0).style;
+        style.width = 2.0;
+        QVERIFY(!window->editor().setStyle(curve(0).id, style));
+        window->editor().setLocked(curve(0).id, false);
+        QVERIFY(width->isEnabled());
+    }
+};
+
+QTEST_MAIN(WindowConsistency)
+#include "tst_window_consistency.moc"

@@ -1,0 +1,55 @@
+#pragma once
+// Helpers for tests that drive the window: real mouse events on the canvas, a drag in steps,
+// answering a modal message box, and the window's bundled example files.
+
+#include "app/main_window.h"
+#include "view/curve_view.h"
+#include "view/scene_coordinates.h"
+
+#include <QAbstractButton>
+#include <QApplication>
+#include <QMessageBox>
+#include <QMouseEvent>
+#include <QTimer>
+
+namespace curves::test {
+
+inline const QString examplesDir = QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/");
+
+inline QPoint toViewport(app::MainWindow& w, const engine::Vec3& p)
+{
+    return w.canvas()->mapFromScene(view::toScene(p));
+}
+
+inline void send(QWidget* target, QEvent::Type type, const QPoint& pos, Qt::MouseButton button,
+                 Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers = Qt::NoModifier)
+{
+    QMouseEvent e(type, QPointF(pos), QPointF(target->mapToGlobal(pos)), button, buttons, modifiers);
+    QApplication::sendEvent(target, &e);
+}
+
+// Press `button` at `from`, move in steps to `to` with it held, release (unless `release` is false).
+inline void drag(QWidget* viewport, const QPoint& from, const QPoint& to, int steps = 10, bool release = true,
+                 Qt::MouseButton button = Qt::LeftButton)
+{
+    send(viewport, QEvent::MouseButtonPress, from, button, button);
+    for (int k = 1; k <= steps; ++k)
+        send(viewport, QEvent::MouseMove, from + (to - from) * k / steps, Qt::NoButton, button);
+    if (release)
+        send(viewport, QEvent::MouseButtonRelease, to, button, Qt::NoButton);
+}
+
+// Answers the next modal message box with `button`, remembering its text.
+inline void answerNextMessageBox(QMessageBox::StandardButton button, QString* text = nullptr)
+{
+    QTimer::singleShot(0, [button, text] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        if (!box)
+            return;
+        if (text)
+            *text = box->text();
+        box->button(button)->click();
+    });
+}
+
+}  // namespace curves::test
