@@ -13,6 +13,7 @@ add_library(curves_app STATIC
     main_window_files.cpp
     main_window_menus.cpp
     print_drawing.cpp
+    shortcuts.cpp
     panels/curves_panel.cpp
     panels/equations_panel.cpp
     panels/points_panel.cpp

@@ -3,6 +3,7 @@
 #include "app/main_window.h"
 
 #include "app/dialogs.h"
+#include "app/shortcuts.h"
 #include "io/project_reader.h"
 #include "io/project_writer.h"
 #include "model/kind_names.h"
@@ -25,34 +26,50 @@ const QString mimeType = QStringLiteral("application/x-curve-designer");
 void MainWindow::connectActions()
 {
     Ui::MainWindow& ui = *m_ui;
-    ui.actionNew->setShortcuts(QKeySequence::New);
-    ui.actionOpen->setShortcuts(QKeySequence::Open);
-    ui.actionSave->setShortcuts(QKeySequence::Save);
-    ui.actionSaveAs->setShortcuts(QKeySequence::SaveAs);
-    ui.actionPrint->setShortcuts(QKeySequence::Print);
-    ui.actionClose->setShortcuts(QKeySequence::Close);
-    ui.actionQuit->setShortcuts(QKeySequence::Quit);
-    ui.actionCut->setShortcuts(QKeySequence::Cut);
-    ui.actionCopy->setShortcuts(QKeySequence::Copy);
-    ui.actionPaste->setShortcuts(QKeySequence::Paste);
-    ui.actionDelete->setShortcuts({QKeySequence(QKeySequence::Delete), QKeySequence(Qt::Key_Backspace)});
-    ui.actionSelectAll->setShortcuts(QKeySequence::SelectAll);
-    ui.actionZoomIn->setShortcuts({QKeySequence(QKeySequence::ZoomIn), QKeySequence(Qt::CTRL | Qt::Key_Equal)});
-    ui.actionZoomOut->setShortcuts(QKeySequence::ZoomOut);
-    ui.actionPreferences->setShortcuts(QKeySequence::Preferences);
+    using Key = QKeySequence;
+    const std::pair<QAction*, QList<Key>> standard[] = {
+        {ui.actionNew, standardKeys(Key::New, Key(Qt::CTRL | Qt::Key_N))},
+        {ui.actionOpen, standardKeys(Key::Open, Key(Qt::CTRL | Qt::Key_O))},
+        {ui.actionSave, standardKeys(Key::Save, Key(Qt::CTRL | Qt::Key_S))},
+        {ui.actionSaveAs, standardKeys(Key::SaveAs, Key(Qt::CTRL | Qt::SHIFT | Qt::Key_S))},
+        {ui.actionPrint, standardKeys(Key::Print, Key(Qt::CTRL | Qt::Key_P))},
+        {ui.actionClose, standardKeys(Key::Close, Key(Qt::CTRL | Qt::Key_W))},
+        {ui.actionQuit, standardKeys(Key::Quit, Key(Qt::CTRL | Qt::Key_Q))},
+        {ui.actionUndo, standardKeys(Key::Undo, Key(Qt::CTRL | Qt::Key_Z))},
+        {ui.actionRedo, standardKeys(Key::Redo, Key(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)) + QList<Key>{Key(Qt::CTRL | Qt::Key_Y)}},
+        {ui.actionCut, standardKeys(Key::Cut, Key(Qt::CTRL | Qt::Key_X))},
+        {ui.actionCopy, standardKeys(Key::Copy, Key(Qt::CTRL | Qt::Key_C))},
+        {ui.actionPaste, standardKeys(Key::Paste, Key(Qt::CTRL | Qt::Key_V))},
+        {ui.actionDelete, standardKeys(Key::Delete, Key(Qt::Key_Delete)) + QList<Key>{Key(Qt::Key_Backspace)}},
+        {ui.actionSelectAll, standardKeys(Key::SelectAll, Key(Qt::CTRL | Qt::Key_A))},
+        {ui.actionZoomIn, standardKeys(Key::ZoomIn, Key(Qt::CTRL | Qt::Key_Plus)) + QList<Key>{Key(Qt::CTRL | Qt::Key_Equal)}},
+        {ui.actionZoomOut, standardKeys(Key::ZoomOut, Key(Qt::CTRL | Qt::Key_Minus))},
+        {ui.actionPreferences, standardKeys(Key::Preferences, Key(Qt::CTRL | Qt::Key_Comma))},
+    };
+    for (const auto& [action, keys] : standard) {
+        QList<Key> unique;
+        for (const Key& k : keys)
+            if (!unique.contains(k))
+                unique.append(k);
+        action->setShortcuts(unique);
+    }
+    for (QAction* action : findChildren<QAction*>())
+        nameShortcutInToolTip(action);
 
-    QAction* undo = m_document.undoStack().createUndoAction(this, tr("&Undo"));
-    undo->setShortcuts(QKeySequence::Undo);
-    undo->setIcon(QIcon(QStringLiteral(":/icons/edit-undo.svg")));
-    undo->setObjectName(QStringLiteral("actionUndo"));
-    QAction* redo = m_document.undoStack().createRedoAction(this, tr("&Redo"));
-    redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
-    redo->setIcon(QIcon(QStringLiteral(":/icons/edit-redo.svg")));
-    redo->setObjectName(QStringLiteral("actionRedo"));
-    ui.menuEdit->insertActions(ui.menuEdit->actions().value(0), {undo, redo});
-    QAction* beforeTools = ui.mainToolBar->actions().value(4);  // after New, Open, Save and a separator
-    ui.mainToolBar->insertActions(beforeTools, {undo, redo});
-    ui.mainToolBar->insertSeparator(beforeTools);
+    // undo and redo follow the stack: enabled when there is something to undo, named after it
+    QUndoStack& stack = m_document.undoStack();
+    connect(ui.actionUndo, &QAction::triggered, &stack, &QUndoStack::undo);
+    connect(ui.actionRedo, &QAction::triggered, &stack, &QUndoStack::redo);
+    connect(&stack, &QUndoStack::canUndoChanged, ui.actionUndo, &QAction::setEnabled);
+    connect(&stack, &QUndoStack::canRedoChanged, ui.actionRedo, &QAction::setEnabled);
+    connect(&stack, &QUndoStack::undoTextChanged, ui.actionUndo, [undo = ui.actionUndo](const QString& text) {
+        undo->setText(text.isEmpty() ? tr("&Undo") : tr("&Undo %1").arg(text));
+    });
+    connect(&stack, &QUndoStack::redoTextChanged, ui.actionRedo, [redo = ui.actionRedo](const QString& text) {
+        redo->setText(text.isEmpty() ? tr("&Redo") : tr("&Redo %1").arg(text));
+    });
+    ui.actionUndo->setEnabled(stack.canUndo());
+    ui.actionRedo->setEnabled(stack.canRedo());
 
     connect(ui.actionNew, &QAction::triggered, this, [this] {
         if (maybeSave())

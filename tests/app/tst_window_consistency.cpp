@@ -16,6 +16,7 @@
 #include <QStatusBar>
 #include <QTableView>
 #include <QTest>
+#include <QTimer>
 
 using namespace curves;
 using curves::test::drag;
@@ -115,6 +116,48 @@ private slots:
         QCOMPARE(stack().count(), 2);
         QTest::keyClick(window->canvas(), Qt::Key_Z, Qt::ControlModifier);  // after it, shortcuts work again
         QCOMPARE(stack().index(), 1);
+    }
+
+    void saveAsHasItsShortcutAndTheShortcutWorks()
+    {
+        const QKeySequence key(Qt::CTRL | Qt::SHIFT | Qt::Key_S);
+        QVERIFY(action("actionSaveAs")->shortcuts().contains(key));
+        bool asked = false;
+        QTimer::singleShot(0, [&asked] {
+            if (QWidget* dialog = QApplication::activeModalWidget()) {
+                asked = dialog->windowTitle() == QStringLiteral("Save Project As");
+                dialog->close();
+            }
+        });
+        window->canvas()->setFocus();
+        QTest::keyClick(window->canvas(), Qt::Key_S, Qt::ControlModifier | Qt::ShiftModifier);
+        QVERIFY(asked);
+    }
+
+    void everyShortcutIsUniqueAndNamedInItsToolTip()
+    {
+        QHash<QString, QString> owner;
+        for (const QAction* a : window->findChildren<QAction*>()) {
+            for (const QKeySequence& k : a->shortcuts()) {
+                const QString key = k.toString(QKeySequence::PortableText);
+                QVERIFY2(!owner.contains(key), qPrintable(key + QStringLiteral(": ") + owner.value(key) + QStringLiteral(" and ") + a->objectName()));
+                owner.insert(key, a->objectName());
+            }
+            if (!a->shortcut().isEmpty())
+                QVERIFY2(a->toolTip().endsWith(QStringLiteral("(%1)").arg(a->shortcut().toString(QKeySequence::NativeText))),
+                         qPrintable(a->objectName() + QStringLiteral(": ") + a->toolTip()));
+        }
+        for (const char* name : {"actionNew", "actionSave", "actionUndo", "actionRedo", "actionZoomToFit", "actionGrid"})
+            QVERIFY2(!action(name)->shortcuts().isEmpty(), name);
+        // undo and redo are named after the step they would take
+        window->editor().setPointCoordinates(window->document().curveCount() ? curve(0).id : model::CurveId{}, 0, Vec3(1, 1, 0));
+        window->editor().addCurve(engine::CurveKind::Natural, {Vec3(0, 0, 0), Vec3(1, 1, 0)});
+        QCOMPARE(action("actionUndo")->text(), QStringLiteral("&Undo Add Curve 1"));
+        QVERIFY(action("actionUndo")->isEnabled());
+        QVERIFY(!action("actionRedo")->isEnabled());
+        action("actionUndo")->trigger();
+        QCOMPARE(window->document().curveCount(), 0);
+        QVERIFY(action("actionRedo")->toolTip().startsWith(QStringLiteral("Redo Add Curve 1 (")));
     }
 
     void aLockedCurveSaysWhyItDoesNotMoveAndItsStrokeIsReadOnly()
