@@ -28,7 +28,7 @@ void naturalSolve(benchmark::State& state, bool closed)
     PiecewiseCurve curve = built(spec);
     const int last = int(spec.points.size()) - 1;
     for (auto _ : state) {
-        curve = std::get<PiecewiseCurve>(PiecewiseCurve::rebuild(std::move(curve), spec, 0, last));
+        curve = std::get<PiecewiseCurve>(PiecewiseCurve::rebuild(std::move(curve), spec, 0, last).curve);
         benchmark::DoNotOptimize(curve.bezier().data());
     }
     state.SetItemsProcessed(state.iterations() * state.range(0));

@@ -1,4 +1,4 @@
-# Qt Test executables through CTest, headless. Tests mirror src/: engine/, model/, io/, app/.
+# Qt Test executables through CTest, headless. Tests mirror src/: engine/, model/, io/, view/, app/.
 function(curves_add_test name)
     cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES})
@@ -14,4 +14,5 @@ endfunction()
 add_subdirectory(engine)
 add_subdirectory(model)
 add_subdirectory(io)
+add_subdirectory(view)
 add_subdirectory(app)

@@ -4,7 +4,10 @@
 
 #include "engine/piecewise_curve.h"
 
+#include <algorithm>
+#include <limits>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace curves::engine {
@@ -19,16 +22,34 @@ namespace curves::engine {
 [[nodiscard]] double arcLength(const PiecewiseCurve& curve, int segment);
 [[nodiscard]] double arcLength(const PiecewiseCurve& curve);
 
+// An axis-aligned box; a default one is empty (it contains nothing, and including a point makes
+// it that point).
 struct Box {
-    Vec3 min = Vec3::Zero(), max = Vec3::Zero();
+    Vec3 min = Vec3::Constant(std::numeric_limits<double>::infinity());
+    Vec3 max = Vec3::Constant(-std::numeric_limits<double>::infinity());
+    [[nodiscard]] bool isEmpty() const { return !(min.array() <= max.array()).all(); }
     [[nodiscard]] bool contains(const Vec3& p, double slack = 0.0) const
     {
         return (p.array() >= min.array() - slack).all() && (p.array() <= max.array() + slack).all();
     }
+    void include(const Vec3& p)
+    {
+        min = min.cwiseMin(p);
+        max = max.cwiseMax(p);
+    }
+    void include(const Box& b)
+    {
+        if (!b.isEmpty()) {
+            include(b.min);
+            include(b.max);
+        }
+    }
 };
 // Tight bounding box from the roots of each coordinate's derivative (exact for Bézier pieces;
-// for an approximated polynomial, within approximationError()). Empty curve: a zero box.
+// for an approximated polynomial, within approximationError()). No pieces: an empty box.
 [[nodiscard]] Box boundingBox(const PiecewiseCurve& curve);
+[[nodiscard]] Box boundingBox(std::span<const CubicBezier> pieces);
+[[nodiscard]] Box boundingBox(std::span<const Vec3> points);
 
 struct CurvePosition {
     int segment = 0;
@@ -45,5 +66,35 @@ struct CurvePosition {
 // A polyline within `tolerance` of the drawn pieces (adaptive halving until both controls lie
 // within tolerance of the chord), from the first point to the last.
 [[nodiscard]] std::vector<Vec3> flatten(const PiecewiseCurve& curve, double tolerance);
+
+// The same for one piece: visit(point) for each vertex after z.p0, ending with z.p3. Halving stops
+// at depth 16, where a piece is 1/65536 of the original. The piece lies within `tolerance` of the
+// polyline (its control points do: the convex hull property).
+template <typename Visit>
+void flattenPiece(const CubicBezier& z, double tolerance, Visit&& visit, int depth = 0);
+
+// --- implementation ---
+
+[[nodiscard]] inline double distanceToChord(const Vec3& p, const Vec3& a, const Vec3& b)
+{
+    const Vec3 chord = b - a;
+    const double length2 = chord.squaredNorm();
+    if (length2 == 0.0)
+        return (p - a).norm();
+    const double s = std::clamp((p - a).dot(chord) / length2, 0.0, 1.0);
+    return (p - (a + s * chord)).norm();
+}
+
+template <typename Visit>
+void flattenPiece(const CubicBezier& z, double tolerance, Visit&& visit, int depth)
+{
+    if (depth >= 16 || (distanceToChord(z.c1, z.p0, z.p3) <= tolerance && distanceToChord(z.c2, z.p0, z.p3) <= tolerance)) {
+        visit(z.p3);
+        return;
+    }
+    const auto [left, right] = z.split(0.5);
+    flattenPiece(left, tolerance, visit, depth + 1);
+    flattenPiece(right, tolerance, visit, depth + 1);
+}
 
 }  // namespace curves::engine

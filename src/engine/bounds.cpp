@@ -33,22 +33,27 @@ int quadraticRoots(double a, double b, double c, double (&roots)[2])
     return count;
 }
 
-void include(Box& box, const Vec3& p)
-{
-    box.min = box.min.cwiseMin(p);
-    box.max = box.max.cwiseMax(p);
-}
-
 }  // namespace
 
 Box boundingBox(const PiecewiseCurve& curve)
 {
-    const auto& pieces = curve.bezier();
-    if (pieces.empty())
-        return {};
-    Box box{pieces.front().p0, pieces.front().p0};
+    return boundingBox(std::span<const CubicBezier>(curve.bezier()));
+}
+
+Box boundingBox(std::span<const Vec3> points)
+{
+    Box box;
+    for (const Vec3& p : points)
+        box.include(p);
+    return box;
+}
+
+Box boundingBox(std::span<const CubicBezier> pieces)
+{
+    Box box;
     for (const CubicBezier& z : pieces) {
-        include(box, z.p3);
+        box.include(z.p0);
+        box.include(z.p3);
         const Vec3 d0 = z.c1 - z.p0, d1 = z.c2 - z.c1, d2 = z.p3 - z.c2;
         for (int axis = 0; axis < 3; ++axis) {
             // a coordinate can only leave the hull of its end points if a control does
@@ -59,7 +64,7 @@ Box boundingBox(const PiecewiseCurve& curve)
             const int n = quadraticRoots(d0[axis] - 2.0 * d1[axis] + d2[axis], 2.0 * (d1[axis] - d0[axis]),
                                          d0[axis], roots);
             for (int r = 0; r < n; ++r)
-                include(box, z.point(roots[r]));
+                box.include(z.point(roots[r]));
         }
     }
     return box;

@@ -67,29 +67,32 @@ BuildResult PiecewiseCurve::assemble(const CurveSpec& spec, std::vector<CubicBez
     return curve;
 }
 
-BuildResult PiecewiseCurve::rebuild(PiecewiseCurve previous, const CurveSpec& spec, int firstPoint,
-                                    int lastPoint)
+Rebuilt PiecewiseCurve::rebuild(PiecewiseCurve previous, const CurveSpec& spec, int firstPoint, int lastPoint)
 {
     const int n = static_cast<int>(spec.points.size());
     const bool matches = isLocalKind(spec.kind) && previous.m_kind == spec.kind &&
                          previous.m_closed == spec.closed && previous.m_dimension == spec.dimension &&
                          previous.m_segmentCount > 0 && previous.m_segmentCount == segmentCountFor(spec) &&
                          (spec.kind != CurveKind::Hermite || spec.tangents.size() == spec.points.size());
-    if (!matches)
-        return assemble(spec, std::move(previous.m_bezier));
+    if (!matches) {
+        Rebuilt whole{assemble(spec, std::move(previous.m_bezier)), {}};
+        if (const auto* curve = std::get_if<PiecewiseCurve>(&whole.curve))
+            whole.resolved = {0, curve->segmentCount()};
+        return whole;
+    }
     firstPoint = std::clamp(firstPoint, 0, n - 1);
     lastPoint = std::clamp(lastPoint, firstPoint, n - 1);
     if (auto error = validatePoints(spec, firstPoint, lastPoint))
-        return *error;
+        return {*error, {}};
     const SegmentRange range = segmentsShapedBy(spec, firstPoint, lastPoint);
     for (int k = 0; k < range.count; ++k) {
         const int s = (range.first + k) % previous.m_segmentCount;
         const CubicBezier z = localSegment(spec, s);
         if (!isFinite(z))
-            return overflowError();
+            return {overflowError(), {}};
         previous.m_bezier[static_cast<std::size_t>(s)] = z;
     }
-    return previous;
+    return {std::move(previous), range};
 }
 
 int PiecewiseCurve::clampSegment(int segment) const noexcept

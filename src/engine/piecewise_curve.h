@@ -23,6 +23,7 @@ namespace curves::engine {
 
 class PiecewiseCurve;
 using BuildResult = std::variant<PiecewiseCurve, SpecError>;
+struct Rebuilt;
 
 class PiecewiseCurve {
 public:
@@ -32,11 +33,11 @@ public:
     [[nodiscard]] static BuildResult build(const CurveSpec& spec);
 
     // After points (or tangents) [firstPoint, lastPoint] of a local-kind spec changed, and
-    // nothing else: recomputes only segmentsShapedBy() those points, reusing `previous`.
-    // Global kinds re-solve the whole curve in the previous curve's storage; a previous curve
-    // that does not match the spec is rebuilt from scratch.
-    [[nodiscard]] static BuildResult rebuild(PiecewiseCurve previous, const CurveSpec& spec,
-                                             int firstPoint, int lastPoint);
+    // nothing else: recomputes only segmentsShapedBy() those points, reusing `previous`, and says
+    // which segments those were. Global kinds re-solve the whole curve in the previous curve's
+    // storage; a previous curve that does not match the spec is rebuilt from scratch (then every
+    // segment counts as re-solved).
+    [[nodiscard]] static Rebuilt rebuild(PiecewiseCurve previous, const CurveSpec& spec, int firstPoint, int lastPoint);
 
     [[nodiscard]] CurveKind kind() const noexcept { return m_kind; }
     [[nodiscard]] int dimension() const noexcept { return m_dimension; }
@@ -96,6 +97,13 @@ private:
     std::vector<double> m_knotX;         // polynomial kind: the nodes x_i
     double m_approximationError = 0.0;
     std::vector<std::string> m_warnings;
+};
+
+// What rebuild() gives: the curve (or why there is none) and the segments it recomputed,
+// [first, first + count) wrapping on closed curves; every segment when the whole curve was solved.
+struct Rebuilt {
+    BuildResult curve;
+    SegmentRange resolved;
 };
 
 template <typename Visit>

@@ -96,20 +96,16 @@ void Document::resolveAll(int row)
 void Document::resolvePoints(int row, int firstPoint, int lastPoint)
 {
     const auto r = static_cast<std::size_t>(row);
-    const engine::CurveSpec& spec = m_project.curves[r].spec;
     auto* previous = std::get_if<engine::PiecewiseCurve>(&m_geometry[r]);
-    if (!previous || !engine::isLocalKind(spec.kind)) {
-        if (previous)  // a global re-solve reuses the previous curve's storage
-            m_geometry[r] = engine::PiecewiseCurve::rebuild(std::move(*previous), spec, firstPoint, lastPoint);
-        else
-            m_geometry[r] = solve(spec);
-        const auto* curve = std::get_if<engine::PiecewiseCurve>(&m_geometry[r]);
-        emit geometryChanged(m_project.curves[r].id, 0, curve ? curve->segmentCount() : 0);
+    if (!previous) {  // unsolvable until now: a full solve, which may succeed
+        resolveAll(row);
         return;
     }
-    m_geometry[r] = engine::PiecewiseCurve::rebuild(std::move(*previous), spec, firstPoint, lastPoint);
+    engine::Rebuilt rebuilt = engine::PiecewiseCurve::rebuild(std::move(*previous), m_project.curves[r].spec, firstPoint, lastPoint);
+    m_geometry[r] = std::move(rebuilt.curve);
     const auto* curve = std::get_if<engine::PiecewiseCurve>(&m_geometry[r]);
-    const engine::SegmentRange range = curve ? engine::segmentsShapedBy(spec, firstPoint, lastPoint) : engine::SegmentRange{};
+    // a curve that became unsolvable changed everywhere: it is drawn differently as a whole
+    const engine::SegmentRange range = curve ? rebuilt.resolved : engine::SegmentRange{0, 0};
     emit geometryChanged(m_project.curves[r].id, range.first, range.count);
 }
 

@@ -1,5 +1,6 @@
 # The canvas: scene, items and view. Widgets, no knowledge of the main window.
 add_library(curves_view STATIC
+    curvature_comb.cpp
     curve_path_item.cpp
     curve_scene.cpp
     curve_view.cpp

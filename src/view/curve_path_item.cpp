@@ -1,42 +1,18 @@
 #include "view/curve_path_item.h"
 
-#include "engine/analysis.h"
-#include "view/scene_coordinates.h"
-
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 namespace curves::view {
 
 namespace {
 
-constexpr int maxCombNeedles = 20000;
-constexpr double detailPixels = 4.0;      // segments shorter than this on screen are drawn flattened
-constexpr double flatnessPixels = 0.2;    // the flattening's tolerance
-
-// Appends z's polyline after its first point: halved until both controls lie within `tol` of the
-// chord (the engine's criterion: the curve lies within tol of the polyline).
-void appendFlattened(const engine::CubicBezier& z, double tol, int depth, QPolygonF& out)
-{
-    const engine::Vec3 chord = z.p3 - z.p0;
-    const double length2 = chord.squaredNorm();
-    auto off = [&](const engine::Vec3& c) {
-        if (length2 == 0.0)
-            return (c - z.p0).norm();
-        const double s = std::clamp((c - z.p0).dot(chord) / length2, 0.0, 1.0);
-        return (c - (z.p0 + s * chord)).norm();
-    };
-    if (depth >= 10 || (off(z.c1) <= tol && off(z.c2) <= tol)) {
-        out.append(toScene(z.p3));
-        return;
-    }
-    const auto [left, right] = z.split(0.5);
-    appendFlattened(left, tol, depth + 1, out);
-    appendFlattened(right, tol, depth + 1, out);
-}
+constexpr double detailPixels = 4.0;    // segments shorter than this on screen are drawn flattened
+constexpr double flatnessPixels = 0.2;  // the flattening's tolerance
 
 QRectF inflated(const QRectF& r, double by)
 {
@@ -45,76 +21,120 @@ QRectF inflated(const QRectF& r, double by)
 
 }  // namespace
 
+QRectF CurvePathItem::Chunk::extent() const
+{
+    return bounds.united(combPath.controlPointRect());
+}
+
 CurvePathItem::CurvePathItem(const model::Document& document, model::CurveId id) : m_document(document), m_id(id)
 {
     setFlag(ItemUsesExtendedStyleOption);
     refresh();
 }
 
-void CurvePathItem::refresh(int firstSegment, int count)
+const engine::PiecewiseCurve* CurvePathItem::curve() const
 {
-    const engine::PiecewiseCurve* curve = m_document.solved(m_id);
-    const std::size_t segments = curve ? std::size_t(curve->segmentCount()) : 0;
-    const std::size_t chunks = (segments + segmentsPerChunk - 1) / segmentsPerChunk;
-    const bool whole = count < 0 || !curve || chunks != m_chunks.size() || std::size_t(count) >= segments ||
-                       m_solved != bool(curve) || m_showComb || m_showPolygon;
-    m_solved = curve != nullptr;
-    if (whole) {
-        m_chunks.assign(chunks, {});
-        for (std::size_t c = 0; c < chunks; ++c)
-            rebuildChunk(c);
-        refreshControlPolygon();
-        if (m_showComb)
-            rebuildComb();
-        updateBounds(true);
-        return;
-    }
-    // a local edit: rebuild and repaint only the chunks of the changed segments (wrapping on
-    // closed curves), where they were and where they are now
-    QRectF dirty;
-    for (int k = 0; k < count; ++k) {
-        const std::size_t s = std::size_t(firstSegment + k) % segments;
-        if (k == 0 || s % segmentsPerChunk == 0) {
-            const std::size_t c = s / segmentsPerChunk;
-            dirty = dirty.united(m_chunks[c].bounds);
-            rebuildChunk(c);
-            dirty = dirty.united(m_chunks[c].bounds);
-        }
-    }
-    updateBounds(false);
-    const double pad = strokePadding();
-    update(dirty.adjusted(-pad, -pad, pad, pad));
+    return m_document.solved(m_id);
 }
 
-void CurvePathItem::rebuildChunk(std::size_t chunk)
+void CurvePathItem::refresh()
 {
-    const engine::PiecewiseCurve& curve = *m_document.solved(m_id);
+    const engine::PiecewiseCurve* c = curve();
+    const std::size_t segments = c ? std::size_t(c->segmentCount()) : 0;
+    m_solved = c != nullptr;
+    m_chunks.assign((segments + segmentsPerChunk - 1) / segmentsPerChunk, {});
+    for (std::size_t k = 0; k < m_chunks.size(); ++k)
+        buildChunk(k);
+    rebuildPolygon();
+    updateCombMax();
+    changed({}, true);
+}
+
+void CurvePathItem::refreshSegments(int firstSegment, int count)
+{
+    const engine::PiecewiseCurve* c = curve();
+    const int segments = c ? c->segmentCount() : 0;
+    const std::size_t chunks = std::size_t((segments + segmentsPerChunk - 1) / segmentsPerChunk);
+    if (!c || !m_solved || chunks != m_chunks.size() || count >= segments || count <= 0) {
+        refresh();
+        return;
+    }
+    // the chunks of the changed segments, and of the segment after them (its comb envelope
+    // starts at their end), wrapping on closed curves
+    std::set<std::size_t> touched;
+    for (int k = 0; k <= count; ++k) {
+        const int s = firstSegment + k;
+        if (s >= segments && !c->closed())
+            break;
+        touched.insert(std::size_t((s % segments) / segmentsPerChunk));
+    }
+    QRectF dirty;
+    for (std::size_t k : touched) {
+        dirty = dirty.united(m_chunks[k].extent());
+        buildChunk(k);
+        dirty = dirty.united(m_chunks[k].extent());
+    }
+    updateCombMax();
+    changed(dirty, false);
+}
+
+void CurvePathItem::refreshPoints(int first, int last)
+{
+    if (m_solved && !m_showPolygon)
+        return;
+    const model::CurveData* data = m_document.curve(m_id);
+    const int n = data ? int(data->spec.points.size()) : 0;
+    const std::size_t chunks = n > 1 ? std::size_t((n - 2) / pointsPerChunk + 1) : 0;
+    if (chunks != m_polygon.size()) {
+        rebuildPolygon();
+        changed({}, true);
+        return;
+    }
+    std::set<std::size_t> touched;
+    for (int i = std::max(first - 1, 0); i <= std::min(last, n - 2); ++i)  // the lines from i to i + 1
+        touched.insert(std::size_t(i / pointsPerChunk));
+    if (data->spec.closed && chunks > 0 && (first == 0 || last >= n - 1))
+        touched.insert(chunks - 1);  // the closing line
+    QRectF dirty;
+    for (std::size_t k : touched) {
+        dirty = dirty.united(m_polygon[k].bounds);
+        buildPolygonChunk(k);
+        dirty = dirty.united(m_polygon[k].bounds);
+    }
+    changed(dirty, false);
+}
+
+void CurvePathItem::refreshStyle()
+{
+    changed({}, true);  // the width changes the padding, the colour every pixel
+}
+
+void CurvePathItem::buildChunk(std::size_t chunk)
+{
+    ++m_chunkBuilds;
+    const engine::PiecewiseCurve& c = *curve();
     const int first = int(chunk) * segmentsPerChunk;
-    const int last = std::min(curve.segmentCount(), first + segmentsPerChunk);
-    Chunk& c = m_chunks[chunk];
-    c = {};
-    c.segments = last - first;
-    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;  // the control points' box
-    for (int s = first; s < last; ++s)
-        for (const engine::CubicBezier& z : curve.segmentPieces(s))
-            for (const engine::Vec3* p : {&z.p0, &z.c1, &z.c2, &z.p3}) {
-                x0 = std::min(x0, p->x());
-                x1 = std::max(x1, p->x());
-                y0 = std::min(y0, -p->y());
-                y1 = std::max(y1, -p->y());
-            }
-    c.bounds = QRectF(QPointF(x0, y0), QPointF(x1, y1));
-    updateDetail(c, first);
-    if (c.detail.isEmpty())
-        buildPath(c, first);  // drawn flattened, a chunk needs no path until the zoom changes
+    const int last = std::min(c.segmentCount(), first + segmentsPerChunk);
+    Chunk& k = m_chunks[chunk];
+    k = {};
+    k.segments = last - first;
+    const std::span<const engine::CubicBezier> all(c.bezier());
+    const std::span<const engine::CubicBezier> first0 = c.segmentPieces(first), last1 = c.segmentPieces(last - 1);
+    k.bounds = sceneRect(engine::boundingBox(all.subspan(std::size_t(first0.data() - all.data()),
+                                                         std::size_t(last1.data() + last1.size() - first0.data()))));
+    updateDetail(k, first);
+    if (k.detail.isEmpty())
+        buildPath(k, first);  // drawn flattened, a chunk needs no path until the zoom changes
+    if (m_showComb)
+        sampleCombOf(k, first);
 }
 
 void CurvePathItem::buildPath(Chunk& chunk, int firstSegment) const
 {
-    const engine::PiecewiseCurve& curve = *m_document.solved(m_id);
+    const engine::PiecewiseCurve& c = *curve();
     QPainterPath path;
     for (int s = firstSegment; s < firstSegment + chunk.segments; ++s)
-        for (const engine::CubicBezier& z : curve.segmentPieces(s)) {
+        for (const engine::CubicBezier& z : c.segmentPieces(s)) {
             if (path.isEmpty())
                 path.moveTo(toScene(z.p0));
             path.cubicTo(toScene(z.c1), toScene(z.c2), toScene(z.p3));
@@ -125,78 +145,60 @@ void CurvePathItem::buildPath(Chunk& chunk, int firstSegment) const
 void CurvePathItem::updateDetail(Chunk& chunk, int firstSegment) const
 {
     chunk.detail.clear();
-    const engine::PiecewiseCurve* curve = m_document.solved(m_id);
+    const engine::PiecewiseCurve* c = curve();
     const double extent = std::hypot(chunk.bounds.width(), chunk.bounds.height()) / m_pixel;  // in pixels
-    if (!curve || chunk.segments == 0 || extent / chunk.segments > detailPixels)
+    if (!c || chunk.segments == 0 || extent / chunk.segments > detailPixels)
         return;
     chunk.detail.reserve(chunk.segments * 2 + 1);
     const double tol = flatnessPixels * m_pixel;
+    auto append = [&chunk](const engine::Vec3& p) { chunk.detail.append(toScene(p)); };
     for (int s = firstSegment; s < firstSegment + chunk.segments; ++s)
-        for (const engine::CubicBezier& z : curve->segmentPieces(s)) {
+        for (const engine::CubicBezier& z : c->segmentPieces(s)) {
             if (chunk.detail.isEmpty())
-                chunk.detail.append(toScene(z.p0));
-            appendFlattened(z, tol, 0, chunk.detail);
+                append(z.p0);
+            engine::flattenPiece(z, tol, append);
         }
 }
 
-void CurvePathItem::refreshControlPolygon()
+void CurvePathItem::sampleCombOf(Chunk& chunk, int firstSegment) const
+{
+    chunk.comb = sampleComb(*curve(), firstSegment, chunk.segments, m_pixel);
+    chunk.combPath = combPath(chunk.comb, m_combScale);
+}
+
+void CurvePathItem::buildPolygonChunk(std::size_t chunk)
 {
     const model::CurveData* data = m_document.curve(m_id);
-    m_polygon = QPainterPath();
-    if (!data || data->spec.points.empty())
-        return;
-    if (!m_solved || m_showPolygon) {
-        const auto& points = data->spec.points;
-        m_polygon.moveTo(toScene(points.front()));
-        for (std::size_t i = 1; i < points.size(); ++i)
-            m_polygon.lineTo(toScene(points[i]));
-        if (data->spec.closed && points.size() > 2)
-            m_polygon.closeSubpath();
-    }
+    const auto& points = data->spec.points;
+    const std::size_t first = chunk * pointsPerChunk;
+    const std::size_t last = std::min(points.size() - 1, first + pointsPerChunk);
+    QPainterPath path;
+    path.moveTo(toScene(points[first]));
+    for (std::size_t i = first + 1; i <= last; ++i)
+        path.lineTo(toScene(points[i]));
+    if (data->spec.closed && last == points.size() - 1 && points.size() > 2)
+        path.lineTo(toScene(points.front()));
+    m_polygon[chunk] = {path, path.controlPointRect()};
 }
 
-void CurvePathItem::rebuildComb()
+void CurvePathItem::rebuildPolygon()
 {
-    m_comb = QPainterPath();
-    const engine::PiecewiseCurve* curve = m_document.solved(m_id);
-    if (!curve || curve->segmentCount() == 0)
+    m_polygon.clear();
+    const model::CurveData* data = m_document.curve(m_id);
+    const int n = data ? int(data->spec.points.size()) : 0;
+    if (n < 2 || (m_solved && !m_showPolygon))
         return;
-    const int perSegment = std::clamp(maxCombNeedles / curve->segmentCount(), 2, 16);
-    struct Needle {
-        QPointF base;
-        QPointF normal;
-        double k;
-    };
-    std::vector<Needle> needles;
-    double maxK = 0.0;
-    for (int s = 0; s < curve->segmentCount(); ++s)
-        for (int j = 0; j < perSegment; ++j) {
-            const double t = double(j) / double(perSegment);
-            const engine::Vec3 d = curve->derivative(s, t);
-            const double speed = std::hypot(d.x(), d.y());
-            if (!(speed > 0.0))
-                continue;
-            const double k = engine::curvature(*curve, s, t);
-            // scene y is down: the left normal (-dy, dx) in document space is (-dy, -dx) flipped
-            needles.push_back({toScene(curve->point(s, t)), QPointF(-d.y() / speed, -d.x() / speed), k});
-            maxK = std::max(maxK, std::abs(k));
-        }
-    if (needles.empty() || !(maxK > 0.0))
-        return;
-    const QRectF box = m_chunks.empty() ? QRectF() : m_bounds;
-    const double longest = 0.15 * std::max(std::hypot(box.width(), box.height()), 1e-9);
-    const double scale = longest / maxK;  // the sharpest bend gets the longest needle
-    QPainterPath envelope;
-    for (const Needle& n : needles) {
-        const QPointF tip = n.base - n.normal * (n.k * scale);  // needles point away from the centre of curvature
-        m_comb.moveTo(n.base);
-        m_comb.lineTo(tip);
-        if (envelope.isEmpty())
-            envelope.moveTo(tip);
-        else
-            envelope.lineTo(tip);
-    }
-    m_comb.addPath(envelope);
+    m_polygon.resize(std::size_t((n - 2) / pointsPerChunk + 1));
+    for (std::size_t k = 0; k < m_polygon.size(); ++k)
+        buildPolygonChunk(k);
+}
+
+void CurvePathItem::updateCombMax()
+{
+    m_combMax = 0.0;
+    if (m_showComb)
+        for (const Chunk& c : m_chunks)
+            m_combMax = std::max(m_combMax, c.comb.maxCurvature);
 }
 
 double CurvePathItem::strokePadding() const
@@ -206,22 +208,26 @@ double CurvePathItem::strokePadding() const
     return std::max(data ? data->style.width : 0.0, 3.0 * m_pixel);
 }
 
-void CurvePathItem::updateBounds(bool repaint)
+void CurvePathItem::changed(const QRectF& dirty, bool whole)
 {
     QRectF r;
     for (const Chunk& c : m_chunks)
-        r = r.united(c.bounds);
-    r = r.united(m_polygon.controlPointRect()).united(m_comb.controlPointRect());
+        r = r.united(c.extent());
+    for (const PolygonChunk& p : m_polygon)
+        r = r.united(p.bounds);
     const double pad = strokePadding();
-    const QRectF needed = r.adjusted(-pad, -pad, pad, pad);
+    const QRectF needed = inflated(r, pad);
     // a local edit that stays inside keeps the bounds, so only its region is repainted;
     // growing bounds grow with room to spare, so a drag outwards does not repaint every step
-    if (repaint || !m_bounds.contains(needed)) {
-        const double grow = repaint ? 0.0 : 0.1 * std::max(needed.width(), needed.height());
+    if (whole || !m_bounds.contains(needed)) {
+        const double grow = whole ? 0.0 : 0.1 * std::max(needed.width(), needed.height());
         prepareGeometryChange();
-        m_bounds = needed.adjusted(-grow, -grow, grow, grow);
+        m_bounds = inflated(needed, grow);
         update();
+        return;
     }
+    if (!dirty.isNull())
+        update(inflated(dirty, pad));
 }
 
 void CurvePathItem::setPixelSize(double sceneUnitsPerPixel)
@@ -229,13 +235,17 @@ void CurvePathItem::setPixelSize(double sceneUnitsPerPixel)
     if (sceneUnitsPerPixel == m_pixel)
         return;
     m_pixel = sceneUnitsPerPixel;
-    for (std::size_t c = 0; c < m_chunks.size(); ++c) {
-        Chunk& chunk = m_chunks[c];
-        updateDetail(chunk, int(c) * segmentsPerChunk);
+    for (std::size_t k = 0; k < m_chunks.size(); ++k) {
+        Chunk& chunk = m_chunks[k];
+        const int first = int(k) * segmentsPerChunk;
+        updateDetail(chunk, first);
         if (chunk.detail.isEmpty() && chunk.path.isEmpty() && chunk.segments > 0)
-            buildPath(chunk, int(c) * segmentsPerChunk);
+            buildPath(chunk, first);
+        if (m_showComb)
+            sampleCombOf(chunk, first);  // needles a few pixels apart at every zoom
     }
-    updateBounds(false);
+    updateCombMax();
+    changed({}, false);
 }
 
 void CurvePathItem::setShowControlPolygon(bool show)
@@ -243,8 +253,8 @@ void CurvePathItem::setShowControlPolygon(bool show)
     if (show == m_showPolygon)
         return;
     m_showPolygon = show;
-    refreshControlPolygon();
-    updateBounds(true);
+    rebuildPolygon();
+    changed({}, true);
 }
 
 void CurvePathItem::setShowComb(bool show)
@@ -252,11 +262,28 @@ void CurvePathItem::setShowComb(bool show)
     if (show == m_showComb)
         return;
     m_showComb = show;
-    if (show)
-        rebuildComb();
-    else
-        m_comb = QPainterPath();
-    updateBounds(true);
+    for (std::size_t k = 0; k < m_chunks.size(); ++k) {
+        if (show) {
+            sampleCombOf(m_chunks[k], int(k) * segmentsPerChunk);
+        } else {
+            m_chunks[k].comb = {};
+            m_chunks[k].combPath = QPainterPath();
+        }
+    }
+    updateCombMax();
+    changed({}, true);
+}
+
+void CurvePathItem::setCombScale(double scale)
+{
+    if (scale == m_combScale || !(scale > 0.0) || !std::isfinite(scale))
+        return;
+    m_combScale = scale;
+    if (!m_showComb)
+        return;
+    for (Chunk& c : m_chunks)
+        c.combPath = combPath(c.comb, scale);
+    changed({}, true);
 }
 
 void CurvePathItem::setCurrent(bool current)
@@ -279,27 +306,33 @@ void CurvePathItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* opt
         return;
     const QRectF exposed = option->exposedRect;
     const double pixel = 1.0 / std::max(painter->worldTransform().m11(), 1e-12);  // scene units per pixel
+    const double reach = strokePadding();
     painter->setRenderHint(QPainter::Antialiasing);
-    if (!m_solved) {
-        QPen pen(QColor(0xd6, 0x27, 0x28), 1.5, Qt::DashLine);
-        pen.setCosmetic(true);
+    painter->setBrush(Qt::NoBrush);
+    auto drawPolygon = [&](const QPen& pen) {
         painter->setPen(pen);
-        painter->drawPath(m_polygon);
+        for (const PolygonChunk& p : m_polygon)
+            if (exposed.intersects(inflated(p.bounds, reach)))
+                painter->drawPath(p.path);
+    };
+    // Thin lines are solid and stroked as outlines (a pen `pixels` wide in scene units, not a
+    // cosmetic pen): Qt's cosmetic stroker and its dashes start their pattern and their
+    // antialiasing where a partial repaint clips a line, so they would not match across repaints
+    // (tests/view compares partial with full repaints pixel by pixel).
+    auto thin = [pixel](const QColor& color, double pixels) { return QPen(color, pixels * pixel); };
+    if (!m_solved) {
+        drawPolygon(thin(QColor(0xd6, 0x27, 0x28, 160), 1.5));
         return;
     }
-    if (m_showPolygon) {
-        QPen pen(QColor(120, 120, 120), 1.0, Qt::DotLine);
-        pen.setCosmetic(true);
-        painter->setPen(pen);
-        painter->drawPath(m_polygon);
-    }
+    if (m_showPolygon)
+        drawPolygon(thin(QColor(150, 150, 160), 1.0));
     if (m_showComb) {
         QColor comb = data->style.color;
         comb.setAlpha(110);
-        QPen pen(comb, 1.0);
-        pen.setCosmetic(true);
-        painter->setPen(pen);
-        painter->drawPath(m_comb);
+        painter->setPen(thin(comb, 1.0));
+        for (const Chunk& c : m_chunks)
+            if (exposed.intersects(inflated(c.combPath.controlPointRect(), reach)))
+                painter->drawPath(c.combPath);
     }
     // the stroke never gets thinner than a pixel and a half, so hairlines stay visible; a stroke
     // a few pixels wide is drawn with a cosmetic pen: the same pixels, many times faster
@@ -311,13 +344,12 @@ void CurvePathItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* opt
     }
     pen.setCapStyle(Qt::RoundCap);
     pen.setJoinStyle(Qt::RoundJoin);
-    // where segments are smaller than pixels the curve is drawn one pixel wide: Qt's fastest stroke
-    QPen detailPen(data->style.color, pen.isCosmetic() ? 1.0 : pen.widthF());
+    // where segments are smaller than pixels the curve is drawn a pixel and a half wide, joins
+    // bevelled: they are invisible at this size, and costly
+    QPen detailPen(data->style.color, pen.isCosmetic() ? std::max(pen.widthF(), 1.5) : pen.widthF());
     detailPen.setCosmetic(pen.isCosmetic());
     detailPen.setJoinStyle(Qt::BevelJoin);
     detailPen.setCapStyle(Qt::FlatCap);
-    painter->setBrush(Qt::NoBrush);
-    const double reach = strokePadding();
     for (const Chunk& c : m_chunks) {
         if (!exposed.intersects(inflated(c.bounds, reach)))
             continue;

@@ -1,14 +1,15 @@
 #pragma once
 // One curve on the canvas: the path built from the engine's exact Bézier pieces (cubicTo, never a
 // polyline), optionally its control polygon and curvature comb. A curve that cannot be solved is
-// drawn as a dashed red control polygon. The path is kept in chunks of segments, so a local edit
-// rebuilds only the chunks it touched and paint() draws only the chunks it is asked to.
+// drawn as a dashed red control polygon. Everything is kept in chunks (segments for the path and
+// the comb, points for the polygon), so a local edit rebuilds and repaints only the chunks it
+// touched, with the polygon and comb shown too, and paint() draws only the exposed chunks.
 // Level of detail: where a chunk's segments are only a few pixels long on screen, it is drawn
-// from its exact flattening to 0.2 pixel, cached for the zoom (the same pixels, without Qt
-// flattening tens of thousands of cubics for every repaint). paint() only paints: every geometry
-// computation happens in refresh() and setPixelSize().
+// from its exact flattening to 0.2 pixel, cached for the zoom. paint() only paints: every
+// geometry computation happens in the refresh functions and setPixelSize().
 
 #include "model/document.h"
+#include "view/curvature_comb.h"
 #include "view/scene_coordinates.h"
 
 #include <QGraphicsItem>
@@ -24,44 +25,67 @@ public:
     [[nodiscard]] model::CurveId curveId() const noexcept { return m_id; }
     [[nodiscard]] int type() const override { return CurvePathItemType; }
 
-    // Segments [first, first + count) changed (count < 0: everything, the point list included).
-    void refresh(int firstSegment = 0, int count = -1);
-    void refreshControlPolygon();
+    void refresh();                                   // everything: points, kind, solvability
+    void refreshSegments(int firstSegment, int count);  // those segments were re-solved
+    void refreshPoints(int first, int last);          // those points moved (the polygon)
+    void refreshStyle();                              // colour or width
     void setShowControlPolygon(bool show);
     void setShowComb(bool show);
+    void setCombScale(double scale);  // needle length per unit curvature (document units squared)
     void setCurrent(bool current);
-    void setPixelSize(double sceneUnitsPerPixel);  // the view's zoom, for bounds that hold the stroke
+    void setPixelSize(double sceneUnitsPerPixel);  // the view's zoom: detail, comb density, hairlines
+
+    // Largest |curvature| among the comb's needles (0 while the comb is hidden).
+    [[nodiscard]] double combMaxCurvature() const noexcept { return m_combMax; }
+    // Segment chunks built since the item was made: what a test counts to see that a local edit
+    // rebuilds only what it touched.
+    [[nodiscard]] long long chunkBuilds() const noexcept { return m_chunkBuilds; }
 
     [[nodiscard]] QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
     static constexpr int segmentsPerChunk = 64;  // small: a local edit repaints little
+    static constexpr int pointsPerChunk = 64;
 
 private:
     struct Chunk {
         QPainterPath path;  // built only when the chunk is drawn as a path
-        QRectF bounds;      // of the control points: holds the curve
+        QRectF bounds;      // of the curve (tight)
         int segments = 0;
         QPolygonF detail;  // the flattening drawn at this zoom, or empty to draw the path
+        CombRun comb;
+        QPainterPath combPath;
+        [[nodiscard]] QRectF extent() const;  // everything the chunk draws
     };
+    struct PolygonChunk {
+        QPainterPath path;
+        QRectF bounds;
+    };
+    [[nodiscard]] const engine::PiecewiseCurve* curve() const;
+    void buildChunk(std::size_t chunk);
     void updateDetail(Chunk& chunk, int firstSegment) const;
     void buildPath(Chunk& chunk, int firstSegment) const;
-    void rebuildChunk(std::size_t chunk);
-    void rebuildComb();
-    void updateBounds(bool repaint);
+    void sampleCombOf(Chunk& chunk, int firstSegment) const;
+    void buildPolygonChunk(std::size_t chunk);
+    void rebuildPolygon();
+    void updateCombMax();
+    // Grows the bounds to hold `dirty` and everything, then repaints `dirty` (all when `whole`).
+    void changed(const QRectF& dirty, bool whole);
     [[nodiscard]] double strokePadding() const;
 
     const model::Document& m_document;
     model::CurveId m_id;
     std::vector<Chunk> m_chunks;
-    QPainterPath m_polygon;  // control polygon (also the unsolvable curve's stand-in)
-    QPainterPath m_comb;     // needles and envelope
+    std::vector<PolygonChunk> m_polygon;  // control polygon (also the unsolvable curve's stand-in)
     QRectF m_bounds;
     bool m_solved = false;
     bool m_showPolygon = false;
     bool m_showComb = false;
     bool m_current = false;
     double m_pixel = 1.0;
+    double m_combScale = 1.0;
+    double m_combMax = 0.0;
+    long long m_chunkBuilds = 0;
 };
 
 }  // namespace curves::view

@@ -42,11 +42,17 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
         restack();
     });
     connect(&document, &Document::curveMoved, this, &CurveScene::restack);
+    // each notification updates exactly what it names: geometry, the polygon, handles, style
     connect(&document, &Document::geometryChanged, this, [this](model::CurveId id, int first, int count) {
-        if (auto it = m_items.find(id); it != m_items.end())
-            it->second->refresh(first, count);
+        if (CurvePathItem* item = itemOf(id)) {
+            item->refreshSegments(first, count);
+            if (m_showComb)
+                fitCombScale(false);
+        }
     });
     connect(&document, &Document::pointsChanged, this, [this](model::CurveId id, int first, int last) {
+        if (CurvePathItem* item = itemOf(id))
+            item->refreshPoints(first, last);
         if (id == m_handles->curve())
             m_handles->refreshPoints(first, last);  // only the moved handles repaint
     });
@@ -56,12 +62,18 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
     };
     connect(&document, &Document::pointsInserted, this, countChanged);
     connect(&document, &Document::pointsRemoved, this, countChanged);
-    connect(&document, &Document::curveChanged, this, [this](model::CurveId id, model::CurveChanges) {
-        if (auto it = m_items.find(id); it != m_items.end()) {
-            it->second->setVisible(m_document.curve(id)->visible);
-            it->second->refresh();
+    connect(&document, &Document::curveChanged, this, [this](model::CurveId id, model::CurveChanges changes) {
+        using model::CurveChange;
+        // geometry arrives through geometryChanged; a name or a lock changes nothing drawn
+        if (CurvePathItem* item = itemOf(id)) {
+            if (changes & CurveChange::Visibility)
+                item->setVisible(m_document.curve(id)->visible);
+            if (changes & CurveChange::Style)
+                item->refreshStyle();
         }
-        if (id == m_handles->curve())
+        const model::CurveChanges handleShapes = CurveChange::Points | CurveChange::Kind | CurveChange::Closed |
+                                                 CurveChange::Dimension | CurveChange::Visibility;
+        if (id == m_handles->curve() && (changes & handleShapes))
             m_handles->refresh();
     });
     connect(&selection, &model::Selection::currentCurveChanged, this, &CurveScene::onCurrentCurveChanged);
@@ -83,10 +95,17 @@ void CurveScene::rebuildItems()
     onCurrentCurveChanged(m_selection.currentCurve());
 }
 
+CurvePathItem* CurveScene::itemOf(model::CurveId id) const
+{
+    const auto it = m_items.find(id);
+    return it == m_items.end() ? nullptr : it->second;
+}
+
 void CurveScene::addItem(model::CurveId id)
 {
     auto* item = new CurvePathItem(m_document, id);
     item->setShowControlPolygon(m_showPolygon);
+    item->setCombScale(m_combScale);
     item->setShowComb(m_showComb);
     item->setVisible(m_document.curve(id)->visible);
     item->setCurrent(id == m_selection.currentCurve());
@@ -135,6 +154,53 @@ void CurveScene::setShowComb(bool show)
     m_showComb = show;
     for (auto& [id, item] : m_items)
         item->setShowComb(show);
+    fitCombScale(true);
+}
+
+void CurveScene::setViewExtent(double sceneUnits)
+{
+    m_viewExtent = sceneUnits;
+    fitCombScale(true);
+}
+
+void CurveScene::setCombScale(double scale)
+{
+    if (!(scale > 0.0) || !std::isfinite(scale))
+        return;
+    m_combAutomatic = false;
+    applyCombScale(scale);
+}
+
+void CurveScene::setAutomaticCombScale()
+{
+    m_combAutomatic = true;
+    fitCombScale(true);
+}
+
+void CurveScene::applyCombScale(double scale)
+{
+    m_combScale = scale;
+    for (auto& [id, item] : m_items)
+        item->setCombScale(scale);
+    emit combScaleChanged(scale, m_combAutomatic);
+}
+
+void CurveScene::fitCombScale(bool exactly)
+{
+    if (!m_combAutomatic || !m_showComb || !(m_viewExtent > 0.0))
+        return;
+    double maxK = 0.0;
+    for (const auto& [id, item] : m_items)
+        if (item->isVisible())
+            maxK = std::max(maxK, item->combMaxCurvature());
+    if (!(maxK > 0.0))
+        return;
+    // the longest needle is a fixed fraction of the view; an edit rescales only when it leaves
+    // [1/2, 2] of that, so a drag repaints its own chunks and the comb does not pump
+    const double target = combViewFraction * m_viewExtent;
+    const double longest = maxK * m_combScale;
+    if (exactly || longest > 2.0 * target || longest < 0.5 * target)
+        applyCombScale(target / maxK);
 }
 
 QRectF CurveScene::contentRect() const

@@ -47,6 +47,14 @@ public:
     void setPixelSize(double sceneUnitsPerPixel);
     void setShowControlPolygon(bool show);
     void setShowComb(bool show);
+    // The comb's scale: needle length per unit curvature. Automatic (the default) keeps the
+    // longest needle at combViewFraction of the view's smaller side.
+    void setCombScale(double scale);
+    void setAutomaticCombScale();
+    [[nodiscard]] double combScale() const noexcept { return m_combScale; }
+    [[nodiscard]] bool isCombScaleAutomatic() const noexcept { return m_combAutomatic; }
+    void setViewExtent(double sceneUnits);  // the view's smaller side, in scene units
+    static constexpr double combViewFraction = 0.15;
 
     // The bounding rectangle of every visible curve and its points (for Zoom to Fit).
     [[nodiscard]] QRectF contentRect() const;
@@ -67,6 +75,7 @@ public:
 signals:
     void cursorMoved(const QPointF& documentPos);
     void message(const QString& text);  // for the status bar: why something did not happen
+    void combScaleChanged(double scale, bool automatic);
     void contextMenuWanted(const QPoint& screenPos, curves::model::CurveId curve, int pointIndex, int segment, double t);
 
 protected:
@@ -90,7 +99,10 @@ private:
     };
 
     void rebuildItems();
+    [[nodiscard]] CurvePathItem* itemOf(model::CurveId id) const;
     void addItem(model::CurveId id);
+    void applyCombScale(double scale);
+    void fitCombScale(bool exactly);
     void restack();
     void onCurrentCurveChanged(model::CurveId id);
     [[nodiscard]] QPointF snapped(const QPointF& scenePos, Qt::KeyboardModifiers modifiers) const;
@@ -113,6 +125,9 @@ private:
     double m_pixel = 1.0;
     bool m_showPolygon = false;
     bool m_showComb = false;
+    bool m_combAutomatic = true;
+    double m_combScale = 1.0;
+    double m_viewExtent = 0.0;
     Drag m_drag;
 };
 

@@ -81,12 +81,16 @@ double CurveView::gridStep() const
 
 void CurveView::updateSceneRect()
 {
-    // room to pan: the content plus several screens in every direction, at this zoom
+    // Room to pan: the content and the view plus 10^8 pixels every way, at this zoom (the scroll
+    // bars count pixels in an int). Set only when the zoom changes, never during a pan: a new
+    // scene rectangle re-rounds the view's offset, which would shift the picture by a fraction
+    // of a pixel that a scroll does not repaint.
     const QRectF visible = mapToScene(viewport()->rect()).boundingRect();
     const QRectF content = m_scene->contentRect();
     const QRectF around = content.isValid() ? content.united(visible) : visible;
-    const double mx = 4 * visible.width(), my = 4 * visible.height();
-    setSceneRect(around.adjusted(-mx, -my, mx, my));
+    const double widest = std::max(around.width(), around.height()) * zoom();
+    const double margin = std::clamp((2.0e9 - widest) / 2.0, 1e6, 1e8) / zoom();
+    setSceneRect(around.adjusted(-margin, -margin, margin, margin));
 }
 
 void CurveView::applyZoom(double pixelsPerUnit, const QPointF& keepScenePoint, const QPoint& atViewport)
@@ -117,6 +121,7 @@ void CurveView::zoomAt(const QPoint& viewportPos, double factor)
 void CurveView::zoomChangedInternally()
 {
     m_scene->setPixelSize(1.0 / zoom());
+    m_scene->setViewExtent(std::min(viewport()->width(), viewport()->height()) / zoom());
     m_scene->setGridStep(gridStep());
     emit zoomChanged(zoomPercent());
 }
@@ -182,7 +187,6 @@ void CurveView::mouseMoveEvent(QMouseEvent* event)
         m_panFrom = now;
         horizontalScrollBar()->setValue(horizontalScrollBar()->value() - d.x());
         verticalScrollBar()->setValue(verticalScrollBar()->value() - d.y());
-        updateSceneRect();
         event->accept();
         return;
     }
@@ -236,10 +240,12 @@ void CurveView::keyReleaseEvent(QKeyEvent* event)
 void CurveView::resizeEvent(QResizeEvent* event)
 {
     QGraphicsView::resizeEvent(event);
-    if (m_autoFit)
+    if (m_autoFit) {
         zoomToFit();
-    else
+    } else {
         updateSceneRect();
+        m_scene->setViewExtent(std::min(viewport()->width(), viewport()->height()) / zoom());
+    }
 }
 
 void CurveView::drawBackground(QPainter* painter, const QRectF& rect)
@@ -270,26 +276,47 @@ void CurveView::drawBackground(QPainter* painter, const QRectF& rect)
     painter->drawLine(QLineF(rect.left(), 0, rect.right(), 0));
 }
 
+QFont CurveView::labelFont() const
+{
+    QFont font = this->font();
+    font.setPointSizeF(7.5);
+    return font;
+}
+
+void CurveView::scrollContentsBy(int dx, int dy)
+{
+    // A pan repaints the whole view rather than moving its pixels: the axis labels sit at the
+    // viewport's edges, not in the scene, so moved pixels would smear them; and antialiased
+    // pixels moved by whole pixels differ slightly from the same scene painted afresh.
+    const ViewportUpdateMode mode = viewportUpdateMode();
+    setViewportUpdateMode(FullViewportUpdate);
+    QGraphicsView::scrollContentsBy(dx, dy);
+    setViewportUpdateMode(mode);
+}
+
 void CurveView::drawForeground(QPainter* painter, const QRectF& rect)
 {
     if (!m_showGrid)
         return;
-    // labels of the major lines, drawn in screen space so they keep their size
+    // labels of the major lines, drawn in screen space so they keep their size; a label whose
+    // line lies just outside `rect` may still reach into it, so the range is widened by a label
     const double major = gridStep() * 10.0;
     painter->save();
     painter->resetTransform();
-    QFont font = painter->font();
-    font.setPointSizeF(7.5);
+    const QFont font = labelFont();
+    const QFontMetrics metrics(font);
     painter->setFont(font);
     painter->setPen(QColor(120, 120, 140));
     const QRect v = viewport()->rect();
-    for (double x = std::floor(rect.left() / major) * major; x <= rect.right(); x += major) {
+    const double reach = (metrics.horizontalAdvance(QStringLiteral("-000000.000")) + metrics.height()) / zoom();
+    for (double x = std::floor((rect.left() - reach) / major) * major; x <= rect.right(); x += major) {
         const QPoint p = mapFromScene(QPointF(x, 0));
         painter->drawText(QPoint(p.x() + 3, v.bottom() - 4), label(x, major));
     }
-    for (double y = std::floor(rect.top() / major) * major; y <= rect.bottom(); y += major) {
+    for (double y = std::floor(rect.top() / major) * major; y <= rect.bottom() + reach; y += major) {
         const QPoint p = mapFromScene(QPointF(0, y));
-        painter->drawText(QPoint(4, p.y() - 3), label(-y, major));
+        const QString text = label(-y, major);
+        painter->drawText(QPoint(4, p.y() - 3), text);
     }
     painter->restore();
 }

@@ -51,12 +51,14 @@ protected:
     void resizeEvent(QResizeEvent* event) override;
     void drawBackground(QPainter* painter, const QRectF& rect) override;
     void drawForeground(QPainter* painter, const QRectF& rect) override;
+    void scrollContentsBy(int dx, int dy) override;
 
 private:
     void applyZoom(double pixelsPerUnit, const QPointF& keepScenePoint, const QPoint& atViewport);
     void zoomChangedInternally();
     void updateSceneRect();
     [[nodiscard]] double gridStep() const;  // the minor step in document units
+    [[nodiscard]] QFont labelFont() const;
 
     CurveScene* m_scene;
     model::Units m_units = model::Units::Millimetres;

@@ -184,21 +184,24 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
     const QRectF exposed = option->exposedRect.adjusted(-10 * pixel, -10 * pixel, 10 * pixel, 10 * pixel);
     const auto& spec = c->spec;
     const auto& points = spec.points;
-    // count what is visible first: too many handles are drawn as dots, cheaply
+    // too many handles in the whole view are not drawn (the decision must not depend on how
+    // much of the view this repaint covers, or a partial repaint would draw what a full one hides)
+    const QRectF view = painter->worldTransform().inverted().mapRect(QRectF(0, 0, painter->device()->width(), painter->device()->height()));
+    int inView = 0;
+    for (std::size_t i = 0; i < points.size() && inView <= denseThreshold; ++i)
+        inView += view.contains(toScene(points[i])) ? 1 : 0;
+    if (inView > denseThreshold)
+        return;  // too dense to see or grab: they appear as the zoom makes them usable
     std::vector<int> visible;
     for (std::size_t i = 0; i < points.size(); ++i)
         if (exposed.contains(toScene(points[i])))
             visible.push_back(int(i));
     painter->setRenderHint(QPainter::Antialiasing);
-    // every pen here is cosmetic (its width in pixels): handles have a screen size, and cosmetic
-    // strokes are many times cheaper to draw
-    auto pen = [](const QColor& color, double widthPixels) {
-        QPen p(color, widthPixels, Qt::SolidLine, Qt::RoundCap);
-        p.setCosmetic(true);
-        return p;
+    // pens of a width in pixels, stroked as outlines rather than cosmetic: Qt's cosmetic stroker
+    // antialiases from where a partial repaint clips a line, so its pixels differ between repaints
+    auto pen = [pixel](const QColor& color, double widthPixels) {
+        return QPen(color, widthPixels * pixel, Qt::SolidLine, Qt::RoundCap);
     };
-    if (int(visible.size()) > denseThreshold)
-        return;  // too dense to see or grab: they appear as the zoom makes them usable
 
     // handle lines: Bézier controls to their anchors, Hermite knobs to their points
     painter->setPen(pen(controlColor, 1.0));

@@ -104,6 +104,43 @@ private slots:
         QCOMPARE(k, 0.0);
     }
 
+    void boxesOfPiecesAndPointsUniteAndAnEmptyBoxContainsNothing()
+    {
+        const Box empty;
+        QVERIFY(empty.isEmpty());
+        QVERIFY(!empty.contains(Vec3::Zero()));
+        std::mt19937_64 rng(32);
+        const PiecewiseCurve curve = buildOrFail(curves::test::randomSpec(rng, CurveKind::CatmullRom, false, 30, 2));
+        const std::span<const CubicBezier> all(curve.bezier());
+        Box united = boundingBox(all.first(10));
+        united.include(boundingBox(all.subspan(10)));
+        const Box whole = boundingBox(curve);
+        QCOMPARE(united.min, whole.min);
+        QCOMPARE(united.max, whole.max);
+        const std::vector<Vec3> points{Vec3(1, -2, 0), Vec3(-3, 4, 5)};
+        const Box b = boundingBox(std::span<const Vec3>(points));
+        QCOMPARE(b.min, Vec3(-3, -2, 0));
+        QCOMPARE(b.max, Vec3(1, 4, 5));
+        QVERIFY(boundingBox(PiecewiseCurve()).isEmpty());
+    }
+
+    void flatteningOnePieceStaysWithinTheTolerance()
+    {
+        const CubicBezier z{Vec3(0, 0, 0), Vec3(1, 3, 0), Vec3(3, -2, 0), Vec3(4, 1, 0)};
+        for (double tol : {0.1, 1e-3, 1e-6}) {
+            std::vector<Vec3> line{z.p0};
+            flattenPiece(z, tol, [&line](const Vec3& p) { line.push_back(p); });
+            QCOMPARE(line.back(), z.p3);
+            for (int k = 0; k <= 1000; ++k) {  // every curve point is near some chord
+                const Vec3 p = z.point(k / 1000.0);
+                double best = 1e300;
+                for (std::size_t i = 1; i < line.size(); ++i)
+                    best = std::min(best, distanceToChord(p, line[i - 1], line[i]));
+                QVERIFY(best <= tol * 1.0000001);
+            }
+        }
+    }
+
     void boundingBoxIsTight()
     {
         std::mt19937_64 rng(31);

@@ -60,9 +60,10 @@ private slots:
                             if (kind == CurveKind::Hermite)
                                 spec.tangents[std::size_t(i)] += Vec3(u(rng), 0, 0);
                         }
-                        BuildResult r = PiecewiseCurve::rebuild(std::move(curve), spec, first, last);
-                        QVERIFY(std::holds_alternative<PiecewiseCurve>(r));
-                        curve = std::get<PiecewiseCurve>(std::move(r));
+                        Rebuilt r = PiecewiseCurve::rebuild(std::move(curve), spec, first, last);
+                        QVERIFY(std::holds_alternative<PiecewiseCurve>(r.curve));
+                        curve = std::get<PiecewiseCurve>(std::move(r.curve));
+                        QCOMPARE(r.resolved, segmentsShapedBy(spec, first, last));  // says what it re-solved
                         const PiecewiseCurve full = buildOrFail(spec);
                         QVERIFY2(curve.bezier() == full.bezier(), kindName(kind).data());
                         const SegmentRange shaped = segmentsShapedBy(spec, first, last);
@@ -101,11 +102,11 @@ private slots:
         spec.parameterization = Parameterization::Chordal;
         PiecewiseCurve curve = buildOrFail(spec);
         spec.points[4] = spec.points[3];
-        const BuildResult r = PiecewiseCurve::rebuild(curve, spec, 4, 4);
-        QVERIFY(std::holds_alternative<SpecError>(r));
-        QCOMPARE(std::get<SpecError>(r), *validate(spec));
+        const Rebuilt r = PiecewiseCurve::rebuild(curve, spec, 4, 4);
+        QVERIFY(std::holds_alternative<SpecError>(r.curve));
+        QCOMPARE(std::get<SpecError>(r.curve), *validate(spec));
         spec.points[4] = Vec3(1, std::numeric_limits<double>::quiet_NaN(), 0);
-        QVERIFY(std::holds_alternative<SpecError>(PiecewiseCurve::rebuild(curve, spec, 4, 4)));
+        QVERIFY(std::holds_alternative<SpecError>(PiecewiseCurve::rebuild(curve, spec, 4, 4).curve));
     }
 
     void globalKindsFallBackToAFullBuild()
@@ -114,12 +115,13 @@ private slots:
         CurveSpec spec = curves::test::randomSpec(rng, CurveKind::Natural, false, 20, 2);
         PiecewiseCurve curve = buildOrFail(spec);
         spec.points[3] += Vec3(1, 1, 0);
-        const BuildResult r = PiecewiseCurve::rebuild(curve, spec, 3, 3);
-        QVERIFY(std::holds_alternative<PiecewiseCurve>(r));
-        QVERIFY(std::get<PiecewiseCurve>(r).bezier() == buildOrFail(spec).bezier());
+        const Rebuilt r = PiecewiseCurve::rebuild(curve, spec, 3, 3);
+        QVERIFY(std::holds_alternative<PiecewiseCurve>(r.curve));
+        QVERIFY(std::get<PiecewiseCurve>(r.curve).bezier() == buildOrFail(spec).bezier());
+        QCOMPARE(r.resolved, (SegmentRange{0, curve.segmentCount()}));
         // and the global kind really is global: every segment moved
         for (int s = 0; s < curve.segmentCount(); ++s)
-            QVERIFY(!(curve.bezier()[std::size_t(s)] == std::get<PiecewiseCurve>(r).bezier()[std::size_t(s)]));
+            QVERIFY(!(curve.bezier()[std::size_t(s)] == std::get<PiecewiseCurve>(r.curve).bezier()[std::size_t(s)]));
     }
 };
 
