@@ -75,6 +75,7 @@ private:
     void writeSettings() const;
     // main_window_menus.cpp
     void connectActions();
+    void connectCombScale();
     void buildCurveMenus();
     void updateActions();
     void showContextMenu(const QPoint& screenPos, model::CurveId curve, int point, int segment, double t);

@@ -14,6 +14,7 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QClipboard>
+#include <QInputDialog>
 #include <QMenu>
 #include <QMimeData>
 
@@ -103,6 +104,7 @@ void MainWindow::connectActions()
     connect(ui.actionSnapToGrid, &QAction::toggled, m_scene, &view::CurveScene::setSnapToGrid);
     connect(ui.actionControlPolygon, &QAction::toggled, m_scene, &view::CurveScene::setShowControlPolygon);
     connect(ui.actionCurvatureComb, &QAction::toggled, m_scene, &view::CurveScene::setShowComb);
+    connectCombScale();
     auto* tools = new QActionGroup(this);
     tools->addAction(ui.actionSelectTool);
     tools->addAction(ui.actionAddTool);
@@ -117,6 +119,37 @@ void MainWindow::connectActions()
     connect(ui.actionAbout, &QAction::triggered, this, [this] { showAbout(this); });
     connect(ui.actionShortcuts, &QAction::triggered, this, [this] { showShortcuts(this); });
     connect(ui.actionFileFormat, &QAction::triggered, this, [this] { showFileFormat(this); });
+}
+
+void MainWindow::connectCombScale()
+{
+    Ui::MainWindow& ui = *m_ui;
+    connect(ui.actionCombScaleAutomatic, &QAction::triggered, this, [this](bool on) {
+        if (on)
+            m_scene->setAutomaticCombScale();
+        else
+            m_scene->setCombScale(m_scene->combScale());  // keep the needles as they are, fixed
+    });
+    connect(ui.actionCombLonger, &QAction::triggered, this, [this] { m_scene->setCombScale(m_scene->combScale() * 1.5); });
+    connect(ui.actionCombShorter, &QAction::triggered, this, [this] { m_scene->setCombScale(m_scene->combScale() / 1.5); });
+    connect(ui.actionCombScaleSet, &QAction::triggered, this, [this] {
+        const QString unit = model::unitsName(m_document.project().units);
+        bool ok = false;
+        const double scale = QInputDialog::getDouble(
+            this, tr("Comb Scale"), tr("Needle length = scale × curvature (scale in %1²):").arg(unit), m_scene->combScale(),
+            1e-12, 1e12, 6, &ok, Qt::WindowFlags(), m_scene->combScale() / 10.0);
+        if (ok)
+            m_scene->setCombScale(scale);
+    });
+    connect(m_scene, &view::CurveScene::combScaleChanged, this, [this](double, bool automatic) {
+        m_ui->actionCombScaleAutomatic->setChecked(automatic);
+    });
+    auto enable = [this](bool on) {
+        for (QAction* a : m_ui->menuCombScale->actions())
+            a->setEnabled(on);
+    };
+    connect(ui.actionCurvatureComb, &QAction::toggled, this, enable);
+    enable(ui.actionCurvatureComb->isChecked());
 }
 
 void MainWindow::buildCurveMenus()

@@ -29,7 +29,7 @@ struct CombRun {
 };
 
 inline constexpr double combSpacingPixels = 6.0;
-inline constexpr int maxNeedlesPerSegment = 48;
+inline constexpr int maxNeedlesPerSegment = 256;  // beyond ~1500 pixels a segment the needles spread apart
 
 // Needles for segments [first, first + count) of `curve`, at `pixel` scene units per pixel.
 [[nodiscard]] CombRun sampleComb(const engine::PiecewiseCurve& curve, int first, int count, double pixel);

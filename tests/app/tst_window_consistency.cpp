@@ -7,6 +7,7 @@
 #include "app/panels/points_panel.h"
 #include "app/panels/properties_panel.h"
 #include "support/gui_support.h"
+#include "view/curve_path_item.h"
 #include "view/curve_scene.h"
 
 #include <QMenu>
@@ -158,6 +159,38 @@ private slots:
         action("actionUndo")->trigger();
         QCOMPARE(window->document().curveCount(), 0);
         QVERIFY(action("actionRedo")->toolTip().startsWith(QStringLiteral("Redo Add Curve 1 (")));
+    }
+
+    void theCombHasAnAutomaticScaleAndTheMenuChangesIt()
+    {
+        open(QStringLiteral("cardinal-tension.curves"));
+        action("actionCurvatureComb")->setChecked(true);
+        QVERIFY(action("actionCombScaleAutomatic")->isChecked());
+        auto longest = [this] {
+            double k = 0.0;
+            for (QGraphicsItem* i : window->scene()->items())
+                if (auto* item = qgraphicsitem_cast<view::CurvePathItem*>(i))
+                    k = std::max(k, item->combMaxCurvature());
+            return k * window->scene()->combScale();  // in scene units
+        };
+        const QWidget* vp = viewport();
+        auto viewSide = [&] { return std::min(vp->width(), vp->height()) / window->canvas()->zoom(); };
+        QVERIFY(std::abs(longest() / viewSide() - view::CurveScene::combViewFraction) < 1e-9);
+        window->canvas()->zoomAt(vp->rect().center(), 3.0);  // zoomed in, the needles keep their share of the view
+        QVERIFY(std::abs(longest() / viewSide() - view::CurveScene::combViewFraction) < 1e-9);
+        const double automatic = window->scene()->combScale();
+        action("actionCombLonger")->trigger();
+        QCOMPARE(window->scene()->combScale(), automatic * 1.5);
+        QVERIFY(!action("actionCombScaleAutomatic")->isChecked());
+        window->canvas()->zoomAt(vp->rect().center(), 0.5);  // a fixed scale stays fixed
+        QCOMPARE(window->scene()->combScale(), automatic * 1.5);
+        action("actionCombShorter")->trigger();
+        QCOMPARE(window->scene()->combScale(), automatic);
+        action("actionCombScaleAutomatic")->trigger();
+        QVERIFY(action("actionCombScaleAutomatic")->isChecked());
+        QVERIFY(std::abs(longest() / viewSide() - view::CurveScene::combViewFraction) < 1e-9);
+        action("actionCurvatureComb")->setChecked(false);
+        QVERIFY(!action("actionCombLonger")->isEnabled());
     }
 
     void aLockedCurveSaysWhyItDoesNotMoveAndItsStrokeIsReadOnly()
