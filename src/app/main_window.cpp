@@ -4,6 +4,7 @@
 #include "app/panels/equations_panel.h"
 #include "app/panels/points_panel.h"
 #include "app/panels/properties_panel.h"
+#include "model/curve_status.h"
 #include "ui_main_window.h"
 #include "view/curve_scene.h"
 #include "view/curve_view.h"
@@ -126,7 +127,6 @@ void MainWindow::buildStatusBar()
     m_zoom = new QLabel(this);
     m_diagnostics = new QLabel(this);
     m_diagnostics->setObjectName(QStringLiteral("statusDiagnostics"));
-    m_diagnostics->setStyleSheet(QStringLiteral("color: #c62828;"));
     statusBar()->addWidget(m_diagnostics, 1);
     statusBar()->addPermanentWidget(m_position);
     statusBar()->addPermanentWidget(m_zoom);
@@ -143,9 +143,11 @@ void MainWindow::updateTitle()
 void MainWindow::updateStatus()
 {
     const model::CurveData* c = m_document.curve(m_selection->currentCurve());
-    const engine::SpecError* problem = c ? m_document.problem(c->id) : nullptr;
-    m_diagnostics->setText(problem ? tr("%1 cannot be drawn: %2").arg(c->name, QString::fromStdString(problem->describe()))
-                                   : QString());
+    const model::CurveStatus status = c ? model::curveStatus(m_document, c->id) : model::CurveStatus{};
+    const bool invalid = status.kind == model::CurveStatus::Kind::Invalid;
+    m_diagnostics->setText(invalid ? tr("%1 cannot be drawn: %2").arg(c->name, status.text) : status.text);
+    m_diagnostics->setProperty("invalid", invalid);
+    m_diagnostics->setStyleSheet(invalid ? QStringLiteral("color: #c62828;") : QString());
 }
 
 void MainWindow::readSettings()

@@ -10,6 +10,7 @@ add_library(curves_model STATIC
     point_drag.cpp
     project.cpp
     curve_list_model.cpp
+    curve_status.cpp
     point_table_model.cpp
     selection.cpp
     commands/add_curve_command.cpp

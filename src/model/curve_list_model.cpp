@@ -1,5 +1,7 @@
 #include "model/curve_list_model.h"
 
+#include "model/curve_status.h"
+
 #include "model/editor.h"
 #include "model/kind_names.h"
 
@@ -50,20 +52,21 @@ QVariant CurveListModel::data(const QModelIndex& index, int role) const
     if (!index.isValid() || index.row() >= m_document.curveCount())
         return {};
     const CurveData& c = m_document.curveAt(index.row());
-    const engine::SpecError* problem = m_document.problem(c.id);
+    const CurveStatus status = curveStatus(m_document, c.id);
+    const bool invalid = status.kind == CurveStatus::Kind::Invalid;
     switch (role) {
     case Qt::DisplayRole:
     case Qt::EditRole: return c.name;
     case Qt::DecorationRole:
     case ColorRole: return c.style.color;
     case Qt::ToolTipRole:
-        return problem ? QString::fromStdString(problem->describe())
-                       : tr("%1, %2 points").arg(kindDisplayName(c.spec.kind)).arg(c.spec.points.size());
+        return status.kind != CurveStatus::Kind::Drawn ? status.text
+                                                        : tr("%1, %2 points").arg(kindDisplayName(c.spec.kind)).arg(c.spec.points.size());
     case IdRole: return QVariant::fromValue(c.id.value);
     case KindRole: return kindDisplayName(c.spec.kind);
     case VisibleRole: return c.visible;
     case LockedRole: return c.locked;
-    case ProblemRole: return problem ? QString::fromStdString(problem->describe()) : QString();
+    case ProblemRole: return invalid ? status.text : QString();
     default: return {};
     }
 }

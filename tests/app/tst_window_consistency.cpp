@@ -10,6 +10,7 @@
 #include "view/curve_path_item.h"
 #include "view/curve_scene.h"
 
+#include <QLabel>
 #include <QMenu>
 #include <QPushButton>
 #include <QDoubleSpinBox>
@@ -191,6 +192,25 @@ private slots:
         QVERIFY(std::abs(longest() / viewSide() - view::CurveScene::combViewFraction) < 1e-9);
         action("actionCurvatureComb")->setChecked(false);
         QVERIFY(!action("actionCombLonger")->isEnabled());
+    }
+
+    void aNewCurveSaysWhatToDoNotThatItIsBroken()
+    {
+        window->findChild<QAction*>(QStringLiteral("actionNew_catmull-rom"))->trigger();
+        auto* status = window->findChild<QLabel*>(QStringLiteral("statusDiagnostics"));
+        QCOMPARE(status->text(), QStringLiteral("Click on the canvas to place points: this curve needs at least 2."));
+        QVERIFY(!status->property("invalid").toBool());
+        QVERIFY(!window->propertiesPanel()->diagnostics()->text().contains(QStringLiteral("Cannot be drawn")));
+        QVERIFY(window->propertiesPanel()->diagnostics()->text().startsWith(QStringLiteral("Click on the canvas to place points")));
+        QTest::mouseClick(viewport(), Qt::LeftButton, {}, QPoint(200, 200));
+        QCOMPARE(status->text(), QStringLiteral("Click to place more points: this curve needs at least 2, it has 1."));
+        QTest::mouseClick(viewport(), Qt::LeftButton, {}, QPoint(300, 250));
+        QVERIFY(status->text().isEmpty());
+        // a real error is still one
+        window->editor().movePoints(curve(0).id, {1}, {curve(0).spec.points[0]});
+        window->editor().setParameterization(curve(0).id, engine::Parameterization::Chordal);
+        QVERIFY(status->property("invalid").toBool());
+        QVERIFY(status->text().contains(QStringLiteral("cannot be drawn")));
     }
 
     void aLockedCurveSaysWhyItDoesNotMoveAndItsStrokeIsReadOnly()

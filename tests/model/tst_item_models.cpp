@@ -70,8 +70,13 @@ private slots:
         QSignalSpy changed(&model, &QAbstractItemModel::dataChanged);
         editor.deletePoints(doc.curveAt(0).id, {0, 1, 2, 3});
         QVERIFY(changed.count() > 0);
-        QCOMPARE(model.data(model.index(0), CurveListModel::ProblemRole).toString(),
-                 QStringLiteral("points: an open natural cubic spline needs at least 2 points, got 1"));
+        // too few points is a curve being placed, not an error: a hint, no problem
+        QCOMPARE(model.data(model.index(0), CurveListModel::ProblemRole).toString(), QString());
+        QCOMPARE(model.data(model.index(0), Qt::ToolTipRole).toString(),
+                 QStringLiteral("Click to place more points: this curve needs at least 2, it has 1."));
+        editor.appendPoint(doc.curveAt(0).id, doc.curveAt(0).spec.points[0]);  // a repeated point
+        editor.setParameterization(doc.curveAt(0).id, engine::Parameterization::Chordal);
+        QVERIFY(model.data(model.index(0), CurveListModel::ProblemRole).toString().startsWith(QStringLiteral("points[1]")));
     }
 
     void pointTableFollowsTheCurve()

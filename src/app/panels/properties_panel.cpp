@@ -1,6 +1,7 @@
 #include "app/panels/properties_panel.h"
 
 #include "engine/analysis.h"
+#include "model/curve_status.h"
 #include "model/kind_names.h"
 
 #include <QCheckBox>
@@ -228,16 +229,19 @@ void PropertiesPanel::refresh()
         m_width->setValue(c->style.width);
         m_width->setEnabled(editable);
         m_segments->setText(QString::number(engine::segmentCountFor(s)));
-        const engine::SpecError* problem = m_document.problem(c->id);
+        const model::CurveStatus status = model::curveStatus(m_document, c->id);
         const engine::PiecewiseCurve* curve = m_document.solved(c->id);
         QStringList notes;
-        if (problem)
-            notes << tr("Cannot be drawn: %1").arg(QString::fromStdString(problem->describe()));
+        if (status.kind == model::CurveStatus::Kind::Invalid)
+            notes << tr("Cannot be drawn: %1").arg(status.text);
+        else if (status.kind == model::CurveStatus::Kind::Incomplete)
+            notes << status.text;
         if (curve)
             for (const std::string& w : curve->warnings())
                 notes << QString::fromStdString(w);
         m_problem->setText(notes.join(QLatin1Char('\n')));
-        m_problem->setStyleSheet(problem ? QStringLiteral("color: #c62828;") : QStringLiteral("color: #8a6d00;"));
+        const char* color = status.kind == model::CurveStatus::Kind::Invalid ? "#c62828" : status.kind == model::CurveStatus::Kind::Incomplete ? "#444" : "#8a6d00";
+        m_problem->setStyleSheet(QStringLiteral("color: %1;").arg(QLatin1String(color)));
         m_problem->setVisible(!notes.isEmpty());
     }
     for (QWidget* w : widgets)
