@@ -9,6 +9,7 @@ add_library(curves_engine STATIC
     chapter_system_spline.cpp
     conversion.cpp
     curve_kind.cpp
+    curve_measures.cpp
     curve_spec.cpp
     flatten.cpp
     global_spline.cpp

@@ -6,6 +6,7 @@
 #include "app/main_window.h"
 #include "app/panels/points_panel.h"
 #include "app/panels/properties_panel.h"
+#include "engine/analysis.h"
 #include "support/gui_support.h"
 #include "view/curve_path_item.h"
 #include "view/curve_scene.h"
@@ -211,6 +212,32 @@ private slots:
         window->editor().setParameterization(curve(0).id, engine::Parameterization::Chordal);
         QVERIFY(status->property("invalid").toBool());
         QVERIFY(status->text().contains(QStringLiteral("cannot be drawn")));
+    }
+
+    void lengthAndBoundsFollowADragAndTheFormIsNotRebuilt()
+    {
+        open(QStringLiteral("closed-natural.curves"));
+        auto* length = window->propertiesPanel()->findChild<QLabel*>(QStringLiteral("length"));
+        auto* bounds = window->propertiesPanel()->findChild<QLabel*>(QStringLiteral("bounds"));
+        QVERIFY(length && bounds);
+        struct StyleChanges final : QObject {
+            int count = 0;
+            bool eventFilter(QObject*, QEvent* e) override
+            {
+                count += e->type() == QEvent::StyleChange ? 1 : 0;
+                return false;
+            }
+        } styles;
+        for (QWidget* w : window->propertiesPanel()->findChildren<QWidget*>())
+            w->installEventFilter(&styles);
+        const QPoint from = toViewport(*window, curve(0).spec.points[1]);
+        drag(viewport(), from, from + QPoint(80, 60), 6, false);  // no waiting: no timer may help
+        const engine::PiecewiseCurve& solved = *window->document().solved(curve(0).id);
+        const QString unit = model::unitsName(window->document().project().units);
+        QCOMPARE(length->text(), QStringLiteral("%1 %2").arg(QString::number(engine::arcLength(solved), 'g', 8), unit));
+        QVERIFY(bounds->text().startsWith(QStringLiteral("x %1 … ").arg(QString::number(engine::boundingBox(solved).min.x(), 'g', 8))));
+        QCOMPARE(styles.count, 0);
+        send(viewport(), QEvent::MouseButtonRelease, from + QPoint(80, 60), Qt::LeftButton, Qt::NoButton);
     }
 
     void aLockedCurveSaysWhyItDoesNotMoveAndItsStrokeIsReadOnly()

@@ -7,6 +7,7 @@ foreach(test
         tst_tridiagonal
         tst_bspline
         tst_analysis
+        tst_curve_measures
         tst_local_rebuild
         tst_polynomial
         tst_sampling)

@@ -1,22 +1,30 @@
 #pragma once
-// The Properties dock for the current curve: kind, closed, dimension, parameterization, tension
-// (a slider and a spin box; a slider drag is one undo step, the curve follows live), start and
-// end conditions with their slopes, stroke colour and width; read-outs of the segment count, arc
-// length and bounding box; and, in red, why the curve cannot be drawn. Every edit goes through
-// the Editor; the panel only mirrors the document.
+// The Properties dock for the current curve (its form is ui/properties_panel.ui): kind, closed,
+// dimension, parameterization, tension (a slider drag is one undo step, the curve following
+// live), start and end conditions with their slopes, stroke colour and width; read-outs of the
+// segment count, arc length and bounding box that follow every change of the curve, a drag's
+// included; and why the curve is not drawn. Every edit goes through the Editor.
+// What it observes, exactly: the form follows the curve's properties, style and lock; the
+// read-outs and the status follow its geometry, measuring only re-solved segments again.
 
+#include "engine/curve_measures.h"
 #include "model/editor.h"
 #include "model/selection.h"
 
 #include <QWidget>
 
-class QCheckBox;
+#include <array>
+#include <memory>
+
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
-class QPushButton;
 class QSlider;
 class QTimer;
+
+namespace Ui {
+class PropertiesPanel;
+}
 
 namespace curves::app {
 
@@ -26,40 +34,36 @@ class PropertiesPanel final : public QWidget {
 
 public:
     PropertiesPanel(model::Document& document, model::Editor& editor, model::Selection& selection, QWidget* parent = nullptr);
+    ~PropertiesPanel() override;
 
-    [[nodiscard]] QSlider* tensionSlider() const noexcept { return m_tensionSlider; }
-    [[nodiscard]] QDoubleSpinBox* tensionSpin() const noexcept { return m_tensionSpin; }
-    [[nodiscard]] QComboBox* kindBox() const noexcept { return m_kind; }
-    [[nodiscard]] QLabel* diagnostics() const noexcept { return m_problem; }
+    [[nodiscard]] QSlider* tensionSlider() const noexcept;
+    [[nodiscard]] QDoubleSpinBox* tensionSpin() const noexcept;
+    [[nodiscard]] QComboBox* kindBox() const noexcept;
+    [[nodiscard]] QLabel* diagnostics() const noexcept;
+
+    // Curves with more segments than this are measured at most every readoutInterval ms while
+    // they change (a global 10^6-point spline re-solves every segment on every mouse move).
+    static constexpr int liveReadoutSegments = 20000;
+    static constexpr int readoutInterval = 100;
 
 private:
-    struct EndEditor {
-        QComboBox* condition = nullptr;
-        QDoubleSpinBox* slope[3] = {};
-    };
-    void build();
-    void refresh();          // widgets from the document (signals blocked)
-    void refreshReadouts();  // arc length and bounds: debounced, they cost O(n)
+    void connectEditors();
+    void refreshForm();                                  // the fields, from the document
+    void geometryChanged(int firstSegment, int count);   // the read-outs and the status
+    void showReadouts();
+    void showStatus();
     void commitEnd(bool atEnd);
     [[nodiscard]] const model::CurveData* current() const;
+    [[nodiscard]] std::array<QDoubleSpinBox*, 3> slopeBoxes(bool atEnd) const;  // x, y, z of a clamped end
 
     model::Document& m_document;
     model::Editor& m_editor;
     model::Selection& m_selection;
-    QComboBox* m_kind = nullptr;
-    QCheckBox* m_closed = nullptr;
-    QComboBox* m_dimension = nullptr;
-    QComboBox* m_parameterization = nullptr;
-    QSlider* m_tensionSlider = nullptr;
-    QDoubleSpinBox* m_tensionSpin = nullptr;
-    EndEditor m_start, m_end;
-    QPushButton* m_color = nullptr;
-    QDoubleSpinBox* m_width = nullptr;
-    QLabel* m_segments = nullptr;
-    QLabel* m_length = nullptr;
-    QLabel* m_bounds = nullptr;
-    QLabel* m_problem = nullptr;
+    std::unique_ptr<Ui::PropertiesPanel> m_ui;
+    engine::CurveMeasures m_measures;
     QTimer* m_readoutTimer = nullptr;
+    QColor m_swatch;       // the colour the swatch shows (its style sheet is set only when it changes)
+    int m_statusKind = -1;  // likewise for the status label's colour
     quint64 m_sliderGesture = 0;
 };
 

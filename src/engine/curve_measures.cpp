@@ -1,0 +1,52 @@
+#include "engine/curve_measures.h"
+
+namespace curves::engine {
+
+void CurveMeasures::measure(const PiecewiseCurve& curve)
+{
+    const auto n = static_cast<std::size_t>(curve.segmentCount());
+    m_lengths.assign(n, 0.0);
+    m_boxes.assign(n, Box{});
+    for (int s = 0; s < curve.segmentCount(); ++s)
+        measureSegment(curve, s);
+    total();
+}
+
+void CurveMeasures::update(const PiecewiseCurve& curve, SegmentRange changed)
+{
+    const int n = curve.segmentCount();
+    if (n != segmentCount() || changed.count >= n) {
+        measure(curve);
+        return;
+    }
+    for (int k = 0; k < changed.count; ++k)
+        measureSegment(curve, (changed.first + k) % n);
+    total();
+}
+
+void CurveMeasures::clear()
+{
+    m_lengths.clear();
+    m_boxes.clear();
+    m_length = 0.0;
+    m_box = Box{};
+}
+
+void CurveMeasures::measureSegment(const PiecewiseCurve& curve, int segment)
+{
+    const auto s = static_cast<std::size_t>(segment);
+    m_lengths[s] = arcLength(curve, segment);
+    m_boxes[s] = boundingBox(curve.segmentPieces(segment));
+}
+
+void CurveMeasures::total()
+{
+    m_length = 0.0;
+    for (double l : m_lengths)
+        m_length += l;
+    m_box = Box{};
+    for (const Box& b : m_boxes)
+        m_box.include(b);
+}
+
+}  // namespace curves::engine
