@@ -107,6 +107,12 @@ void MainWindow::buildDocks()
     QDockWidget* points = dock(tr("Points"), QStringLiteral("pointsDock"), m_points, Qt::RightDockWidgetArea);
     QDockWidget* history = dock(tr("History"), QStringLiteral("historyDock"), m_history, Qt::RightDockWidgetArea);
     QDockWidget* equations = dock(tr("Equations"), QStringLiteral("equationsDock"), m_equations, Qt::BottomDockWidgetArea);
+    // the Points dock widens to show its columns whole (3-D points, Hermite tangents), never
+    // narrows on its own, and so never changes for a document that fits
+    connect(m_points, &PointsPanel::neededWidthChanged, this, [this, points](int width) {
+        if (points->isVisible() && !points->isFloating() && points->width() < width)
+            resizeDocks({points}, {width}, Qt::Horizontal);
+    });
     splitDockWidget(curves, properties, Qt::Vertical);
     tabifyDockWidget(points, history);
     points->raise();
@@ -114,7 +120,7 @@ void MainWindow::buildDocks()
     QTimer::singleShot(0, this, [this, curves, properties, points, equations] {
         if (m_layoutRestored)
             return;
-        resizeDocks({curves, points}, {300, 240}, Qt::Horizontal);
+        resizeDocks({curves, points}, {300, m_points->typicalWidth(4)}, Qt::Horizontal);  // room for Hermite tangents
         resizeDocks({curves, properties}, {130, 420}, Qt::Vertical);
         resizeDocks({equations}, {190}, Qt::Vertical);
     });

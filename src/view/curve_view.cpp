@@ -102,7 +102,6 @@ void CurveView::applyZoom(double pixelsPerUnit, const QPointF& keepScenePoint, c
     const QPointF now = mapToScene(atViewport);
     const QPointF centre = mapToScene(viewport()->rect().center());
     centerOn(centre + (keepScenePoint - now));
-    updateSceneRect();
     zoomChangedInternally();
 }
 

@@ -12,6 +12,7 @@
 #include "view/curve_scene.h"
 
 #include <QLabel>
+#include <QDockWidget>
 #include <QMenu>
 #include <QPushButton>
 #include <QDoubleSpinBox>
@@ -238,6 +239,43 @@ private slots:
         QVERIFY(bounds->text().startsWith(QStringLiteral("x %1 … ").arg(QString::number(engine::boundingBox(solved).min.x(), 'g', 8))));
         QCOMPARE(styles.count, 0);
         send(viewport(), QEvent::MouseButtonRelease, from + QPoint(80, 60), Qt::LeftButton, Qt::NoButton);
+    }
+
+    void thePointsTableShowsEveryNumberWhole()
+    {
+        open(QStringLiteral("chapter-hermite.curves"));  // four columns: x, y and the tangent's
+        QTableView* table = window->pointsPanel()->table();
+        window->editor().setPointCoordinates(curve(0).id, 1, Vec3(-1234.5678, 0.0001234567, 0));
+        window->editor().moveTangent(curve(0).id, 0, Vec3(2.0 / 3.0, -98765.4321, 0));
+        window->editor().setDimension(curve(0).id, 3);  // six columns now
+        window->editor().setPointCoordinates(curve(0).id, 0, Vec3(1, 1, -0.333333333));
+        QTest::qWait(20);
+        QCOMPARE(table->model()->columnCount(), 6);
+        for (int c = 0; c < table->model()->columnCount(); ++c)
+            for (int r = 0; r < table->model()->rowCount(); ++r) {
+                const QString text = table->model()->index(r, c).data().toString();
+                QVERIFY2(table->fontMetrics().horizontalAdvance(text) + 8 <= table->columnWidth(c),
+                         qPrintable(QStringLiteral("%1 in a column %2 pixels wide").arg(text).arg(table->columnWidth(c))));
+            }
+        auto* dock = window->findChild<QDockWidget*>(QStringLiteral("pointsDock"));
+        QVERIFY2(dock->width() >= window->pointsPanel()->neededWidth(),
+                 qPrintable(QStringLiteral("%1 < %2").arg(dock->width()).arg(window->pointsPanel()->neededWidth())));
+    }
+
+    void openingDocumentsLeavesTheLayoutAlone()
+    {
+        open(QStringLiteral("closed-natural.curves"));
+        QTest::qWait(50);
+        auto* curvesDock = window->findChild<QDockWidget*>(QStringLiteral("curvesDock"));
+        auto* pointsDock = window->findChild<QDockWidget*>(QStringLiteral("pointsDock"));
+        const QSize left = curvesDock->size(), right = pointsDock->size(), canvas = window->canvas()->size();
+        for (const char* name : {"chapter-hermite.curves", "bspline-outline.curves", "chapter-function-spline.curves", "closed-natural.curves"}) {
+            open(QString::fromLatin1(name));
+            QTest::qWait(50);
+            QCOMPARE(curvesDock->size(), left);
+            QCOMPARE(pointsDock->size(), right);
+            QCOMPARE(window->canvas()->size(), canvas);
+        }
     }
 
     void aLockedCurveSaysWhyItDoesNotMoveAndItsStrokeIsReadOnly()
