@@ -21,6 +21,21 @@ QString tr(const char* text)
     return QCoreApplication::translate("Editor", text);
 }
 
+// What a conversion changed besides the kind, for the History panel: " (opened, 4 → 10 points)".
+QString conversionDetails(const engine::CurveSpec& from, const engine::CurveSpec& to)
+{
+    QStringList changes;
+    if (from.closed && !to.closed)
+        changes << tr("opened");
+    if (from.dimension == 3 && to.dimension == 2)
+        changes << tr("flattened to 2-D");
+    if (from.points.size() != to.points.size())
+        changes << tr("%1 → %2 points").arg(from.points.size()).arg(to.points.size());
+    if (from.tangents.empty() && !to.tangents.empty())
+        changes << tr("tangents from the curve");
+    return changes.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(changes.join(QStringLiteral(", ")));
+}
+
 }  // namespace
 
 bool Editor::convertKind(CurveId id, CurveKind kind)
@@ -29,13 +44,11 @@ bool Editor::convertKind(CurveId id, CurveKind kind)
     if (!c || c->spec.kind == kind)
         return false;
     const engine::PiecewiseCurve* curve = m_document.solved(id);
+    // only what the target kind requires changes: knots, tension and end conditions stay
     engine::CurveSpec spec = engine::convertedSpec(c->spec, curve ? *curve : engine::PiecewiseCurve(), kind);
     if (engine::isGraphKind(kind))
         spec.dimension = 2;
-    if (kind == CurveKind::CatmullRom && spec.parameterization == engine::Parameterization::Uniform &&
-        c->spec.kind != CurveKind::Natural)
-        spec.parameterization = engine::Parameterization::Centripetal;  // the one without cusps
-    const QString text = tr("Convert %1 to %2").arg(c->name, kindDisplayName(kind));
+    const QString text = tr("Convert %1 to %2").arg(c->name, kindDisplayName(kind)) + conversionDetails(c->spec, spec);
     m_document.undoStack().push(new SetSpecCommand(m_document, id, std::move(spec), text));
     return true;
 }

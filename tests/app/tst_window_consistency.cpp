@@ -20,6 +20,7 @@
 #include <QStatusBar>
 #include <QTableView>
 #include <QTest>
+#include <QUndoView>
 #include <QTimer>
 
 using namespace curves;
@@ -276,6 +277,27 @@ private slots:
             QCOMPARE(pointsDock->size(), right);
             QCOMPARE(window->canvas()->size(), canvas);
         }
+    }
+
+    void convertingKeepsTheKnotsAndTheHistorySaysWhatChanged()
+    {
+        open(QStringLiteral("cardinal-tension.curves"));
+        QCOMPARE(curve(0).spec.parameterization, engine::Parameterization::Uniform);
+        QMenu* kinds = window->findChild<QMenu*>(QStringLiteral("menuKind"));
+        auto kindAction = [kinds](engine::CurveKind kind) {
+            for (QAction* a : kinds->actions())
+                if (a->data().toInt() == int(kind))
+                    return a;
+            return static_cast<QAction*>(nullptr);
+        };
+        kindAction(engine::CurveKind::CatmullRom)->trigger();
+        QCOMPARE(curve(0).spec.kind, engine::CurveKind::CatmullRom);
+        QCOMPARE(curve(0).spec.parameterization, engine::Parameterization::Uniform);
+        kindAction(engine::CurveKind::Bezier)->trigger();
+        auto* history = window->findChild<QUndoView*>();
+        QVERIFY(history);
+        const QString last = history->model()->index(history->model()->rowCount() - 1, 0).data().toString();
+        QCOMPARE(last, QStringLiteral("Convert %1 to Bézier (6 → 16 points)").arg(curve(0).name));
     }
 
     void aLockedCurveSaysWhyItDoesNotMoveAndItsStrokeIsReadOnly()

@@ -172,11 +172,34 @@ private slots:
             const CurveId id = editor.addCurve(makeCurve(kind, zigzag(kind == CurveKind::Polynomial ? 4 : 8)));
             const engine::PiecewiseCurve before = *doc.solved(id);
             QVERIFY(editor.convertKind(id, CurveKind::Bezier));
-            QCOMPARE(doc.undoStack().text(doc.undoStack().index() - 1), QStringLiteral("Convert %1 to Bézier").arg(doc.curve(id)->name));
+            const int before_ = int(makeCurve(kind, zigzag(kind == CurveKind::Polynomial ? 4 : 8)).spec.points.size());
+            QCOMPARE(doc.undoStack().text(doc.undoStack().index() - 1),
+                     QStringLiteral("Convert %1 to Bézier (%2 → %3 points)").arg(doc.curve(id)->name).arg(before_).arg(doc.curve(id)->spec.points.size()));
             const engine::PiecewiseCurve* after = doc.solved(id);
             QVERIFY2(after, engine::kindName(kind).data());
             QCOMPARE(after->bezier(), before.bezier());
         }
+    }
+
+    void aConversionChangesOnlyWhatItMustAndSaysSo()
+    {
+        const CurveId id = editor.addCurve(makeCurve(CurveKind::Natural, zigzag(6)));
+        QCOMPARE(doc.curve(id)->spec.parameterization, engine::Parameterization::Uniform);
+        QVERIFY(editor.convertKind(id, CurveKind::CatmullRom));
+        QCOMPARE(doc.curve(id)->spec.parameterization, engine::Parameterization::Uniform);  // the knots stay
+        QCOMPARE(doc.curve(id)->spec.points, zigzag(6));
+        QCOMPARE(doc.undoStack().text(doc.undoStack().index() - 1), QStringLiteral("Convert %1 to Catmull-Rom").arg(doc.curve(id)->name));
+        editor.setParameterization(id, engine::Parameterization::Centripetal);
+        editor.setClosed(id, true);
+        QVERIFY(editor.convertKind(id, CurveKind::Natural));
+        QVERIFY(editor.convertKind(id, CurveKind::CatmullRom));
+        QCOMPARE(doc.curve(id)->spec.parameterization, engine::Parameterization::Centripetal);
+        QVERIFY(doc.curve(id)->spec.closed);
+        QVERIFY(editor.convertKind(id, CurveKind::Function));
+        QCOMPARE(doc.undoStack().text(doc.undoStack().index() - 1), QStringLiteral("Convert %1 to Function spline (opened)").arg(doc.curve(id)->name));
+        QVERIFY(editor.convertKind(id, CurveKind::Hermite));
+        QCOMPARE(doc.undoStack().text(doc.undoStack().index() - 1),
+                 QStringLiteral("Convert %1 to Hermite (tangents from the curve)").arg(doc.curve(id)->name));
     }
 
     void convertingFromBezierUsesTheAnchors()
