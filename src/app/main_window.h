@@ -112,6 +112,8 @@ private:
     QString m_path;          // empty: not saved yet
     QString m_untitledName;  // shown when there is no path (an example's title)
     bool m_layoutRestored = false;
+    QByteArray m_lastPasted;  // what the last paste read, and how often in a row
+    int m_pasteCount = 0;
 };
 
 }  // namespace curves::app

@@ -6,7 +6,9 @@
 #include "app/shortcuts.h"
 #include "io/project_reader.h"
 #include "io/project_writer.h"
+#include "engine/conversion.h"
 #include "model/kind_names.h"
+#include "model/macro_guard.h"
 #include "ui_main_window.h"
 #include "view/curve_scene.h"
 #include "view/curve_view.h"
@@ -17,6 +19,7 @@
 #include <QInputDialog>
 #include <QMenu>
 #include <QMimeData>
+#include <QStatusBar>
 
 namespace curves::app {
 
@@ -214,6 +217,7 @@ void MainWindow::copyCurrentCurve()
     mime->setData(mimeType, json);
     mime->setText(QString::fromUtf8(json));
     QApplication::clipboard()->setMimeData(mime);
+    m_lastPasted.clear();  // the first paste of a new copy is one step away from the original
 }
 
 void MainWindow::pasteCurves()
@@ -223,12 +227,22 @@ void MainWindow::pasteCurves()
         return;
     const QByteArray json = mime->hasFormat(mimeType) ? mime->data(mimeType) : mime->text().toUtf8();
     auto loaded = io::readProject(json, tr("the clipboard"));
-    if (!std::holds_alternative<io::LoadedProject>(loaded))
+    if (!std::holds_alternative<io::LoadedProject>(loaded)) {
+        statusBar()->showMessage(tr("The clipboard holds no curves"), 4000);
         return;
+    }
+    // each paste of the same copy lands a grid step further right and down, as in drawing programs
+    m_pasteCount = json == m_lastPasted ? m_pasteCount + 1 : 1;
+    m_lastPasted = json;
+    const double step = m_scene->gridStep() * m_pasteCount;
+    const auto& curves = std::get<io::LoadedProject>(loaded).project.curves;
+    const model::MacroGuard macro(m_document.undoStack(), curves.size() == 1 ? tr("Paste %1").arg(curves.front().name)
+                                                                              : tr("Paste %1 curves").arg(curves.size()));
     model::CurveId last;
-    for (model::CurveData c : std::get<io::LoadedProject>(loaded).project.curves) {
+    for (model::CurveData c : curves) {
         c.id = {};
-        c.name = m_editor.nextCurveName();
+        c.name = m_editor.copyName(c.name);
+        c.spec = engine::translatedSpec(std::move(c.spec), engine::Vec3(step, -step, 0.0));
         last = m_editor.addCurve(std::move(c));
     }
     if (last.isValid())

@@ -108,6 +108,14 @@ std::optional<CurveSpec> reversedSpec(const CurveSpec& spec)
     return out;
 }
 
+CurveSpec translatedSpec(CurveSpec spec, const Vec3& offset)
+{
+    const Vec3 move = spec.dimension == 2 ? Vec3(offset.x(), offset.y(), 0.0) : offset;
+    for (Vec3& p : spec.points)
+        p += move;
+    return spec;
+}
+
 PointInsertion insertedOnCurve(const CurveSpec& spec, const PiecewiseCurve& curve, int segment, double t)
 {
     PointInsertion result{spec, 0};

@@ -20,6 +20,10 @@ namespace curves::engine {
 // conditions swapped. Graph kinds cannot be reversed (x must increase): nothing is returned.
 [[nodiscard]] std::optional<CurveSpec> reversedSpec(const CurveSpec& spec);
 
+// The same curve moved by `offset`: every point moves, tangents and end conditions (directions)
+// stay. Every kind is invariant under translation, so the curve moves exactly.
+[[nodiscard]] CurveSpec translatedSpec(CurveSpec spec, const Vec3& offset);
+
 // The spec with a point inserted on the curve at (segment, t), and the index it got. Bézier
 // curves are split exactly (de Casteljau: the segment's two controls change and an anchor with
 // two controls is inserted, so the shape is unchanged); interpolating kinds get the curve point

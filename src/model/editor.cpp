@@ -10,6 +10,8 @@
 
 #include <QCoreApplication>
 
+#include <algorithm>
+
 namespace curves::model {
 
 namespace {
@@ -31,16 +33,27 @@ QString Editor::curveName(CurveId id) const
     return c ? c->name : QString();
 }
 
+bool Editor::nameTaken(const QString& name) const
+{
+    const auto& curves = m_document.project().curves;
+    return std::any_of(curves.begin(), curves.end(), [&name](const CurveData& c) { return c.name == name; });
+}
+
 QString Editor::nextCurveName() const
 {
-    for (int n = m_document.curveCount() + 1;; ++n) {
-        const QString name = tr("Curve %1").arg(n);
-        bool taken = false;
-        for (const CurveData& c : m_document.project().curves)
-            taken = taken || c.name == name;
-        if (!taken)
+    for (int n = m_document.curveCount() + 1;; ++n)
+        if (const QString name = tr("Curve %1").arg(n); !nameTaken(name))
             return name;
-    }
+}
+
+QString Editor::copyName(const QString& name) const
+{
+    const QString base = tr("%1 copy").arg(name);
+    if (!nameTaken(base))
+        return base;
+    for (int n = 2;; ++n)
+        if (const QString numbered = tr("%1 copy %2").arg(name).arg(n); !nameTaken(numbered))
+            return numbered;
 }
 
 CurveId Editor::addCurve(engine::CurveKind kind, std::vector<engine::Vec3> points, int row)

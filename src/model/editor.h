@@ -56,8 +56,11 @@ public:
 
     // "Curve 3": the first such name no curve has yet
     [[nodiscard]] QString nextCurveName() const;
+    // "Leaf copy", or "Leaf copy 2" when that is taken
+    [[nodiscard]] QString copyName(const QString& name) const;
 
 private:
+    [[nodiscard]] bool nameTaken(const QString& name) const;
     [[nodiscard]] const CurveData* editable(CurveId id) const;  // null if missing or locked
     [[nodiscard]] QString curveName(CurveId id) const;
 

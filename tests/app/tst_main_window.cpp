@@ -11,6 +11,7 @@
 #include "app/panels/equations_panel.h"
 #include "app/panels/points_panel.h"
 #include "app/panels/properties_panel.h"
+#include "engine/conversion.h"
 #include "io/project_file.h"
 #include "support/bad_files.h"
 #include "support/gui_support.h"
@@ -387,9 +388,16 @@ private slots:
         action("actionCopy")->trigger();
         action("actionPaste")->trigger();
         QCOMPARE(window->document().curveCount(), 3);
-        QCOMPARE(curve(2).spec, curve(1).spec);
-        QCOMPARE(curve(2).name, QStringLiteral("Curve 3"));
+        // a grid step right and down, named after the original
+        const double step = window->scene()->gridStep();
+        QCOMPARE(curve(2).spec, engine::translatedSpec(curve(1).spec, Vec3(step, -step, 0)));
+        QCOMPARE(curve(2).name, curve(1).name + QStringLiteral(" copy"));
+        QCOMPARE(window->document().undoStack().text(0), QStringLiteral("Paste %1").arg(curve(1).name));
         QCOMPARE(window->selection().currentCurve(), curve(2).id);
+        action("actionPaste")->trigger();  // again: two steps away, another name
+        QCOMPARE(curve(3).spec, engine::translatedSpec(curve(1).spec, Vec3(2 * step, -2 * step, 0)));
+        QCOMPARE(curve(3).name, curve(1).name + QStringLiteral(" copy 2"));
+        window->document().undoStack().undo();
         action("actionCut")->trigger();
         QCOMPARE(window->document().curveCount(), 2);
         action("actionPaste")->trigger();
