@@ -24,7 +24,8 @@ add_library(curves::app ALIAS curves_app)
 set_target_properties(curves_app PROPERTIES AUTOUIC_SEARCH_PATHS ${PROJECT_SOURCE_DIR}/ui)
 target_include_directories(curves_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(curves_app PUBLIC curves::view curves::io Qt6::Widgets Qt6::PrintSupport PRIVATE curves_warnings)
-target_compile_definitions(curves_app PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)
+target_compile_definitions(curves_app PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII
+    CURVES_EXAMPLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
 
 qt_add_executable(curvedesigner main.cpp)
 target_link_libraries(curvedesigner PRIVATE curves::cli curves::app curves_warnings)

@@ -42,6 +42,8 @@ public:
     // Opens a project; on failure shows why and keeps the current document. False if refused.
     bool openFile(const QString& path);
     bool openExample(const QString& resourcePath);
+    // A file of the bundled examples (installed, or in the source tree): opened as an untitled copy.
+    [[nodiscard]] static bool isBundledExample(const QString& path);
     bool saveTo(const QString& path);
     [[nodiscard]] QString filePath() const noexcept { return m_path; }
 

@@ -20,8 +20,11 @@
 #include <QToolBar>
 #include <QPrinter>
 #include <QSettings>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTimer>
+
+#include <algorithm>
 
 namespace curves::app {
 
@@ -55,6 +58,18 @@ void MainWindow::newDocument()
     adopt(std::move(p), QString(), {});
 }
 
+bool MainWindow::isBundledExample(const QString& path)
+{
+    // the installed examples (share/curvedesigner/examples beside the program or in the data
+    // directories) and those of the source tree, which README's first command opens
+    QStringList dirs = QStandardPaths::locateAll(QStandardPaths::GenericDataLocation, QStringLiteral("curvedesigner/examples"),
+                                                 QStandardPaths::LocateDirectory);
+    dirs << QCoreApplication::applicationDirPath() + QStringLiteral("/../share/curvedesigner/examples")
+         << QStringLiteral(CURVES_EXAMPLES_SOURCE_DIR);
+    const QString dir = QFileInfo(path).canonicalPath();
+    return std::any_of(dirs.begin(), dirs.end(), [&dir](const QString& d) { return QFileInfo(d).canonicalFilePath() == dir; });
+}
+
 bool MainWindow::openFile(const QString& path)
 {
     auto loaded = io::loadProject(path);
@@ -66,9 +81,16 @@ bool MainWindow::openFile(const QString& path)
         return false;
     }
     auto& project = std::get<io::LoadedProject>(loaded);
+    addRecentFile(QFileInfo(path).absoluteFilePath());
+    if (isBundledExample(path)) {  // never overwritten by Ctrl+S: saving asks where
+        m_untitledName = QFileInfo(path).fileName();
+        adopt(std::move(project.project), QString(), project.warnings);
+        statusBar()->showMessage(tr("%1 is a bundled example: it is open as an untitled copy, so Save asks where to keep it")
+                                     .arg(m_untitledName), 8000);
+        return true;
+    }
     m_untitledName.clear();
     adopt(std::move(project.project), QFileInfo(path).absoluteFilePath(), project.warnings);
-    addRecentFile(QFileInfo(path).absoluteFilePath());
     return true;
 }
 

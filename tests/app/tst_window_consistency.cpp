@@ -13,12 +13,15 @@
 
 #include <QLabel>
 #include <QDockWidget>
+#include <QFile>
+#include <QFileInfo>
 #include <QMenu>
 #include <QPushButton>
 #include <QDoubleSpinBox>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTableView>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QUndoView>
 #include <QTimer>
@@ -298,6 +301,36 @@ private slots:
         QVERIFY(history);
         const QString last = history->model()->index(history->model()->rowCount() - 1, 0).data().toString();
         QCOMPARE(last, QStringLiteral("Convert %1 to Bézier (6 → 16 points)").arg(curve(0).name));
+    }
+
+    void aBundledExampleOpensAsAnUntitledCopy()
+    {
+        const QString path = curves::test::examplesDir + QStringLiteral("chapter-cubic.curves");
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QByteArray before = file.readAll();
+        file.close();
+        open(QStringLiteral("chapter-cubic.curves"));
+        QVERIFY(window->filePath().isEmpty());
+        QVERIFY(window->windowTitle().startsWith(QStringLiteral("chapter-cubic.curves")));
+        window->editor().setPointCoordinates(curve(0).id, 0, Vec3(-3, 2, 0));
+        bool asked = false;
+        QTimer::singleShot(0, [&asked] {
+            if (QWidget* dialog = QApplication::activeModalWidget()) {
+                asked = dialog->windowTitle() == QStringLiteral("Save Project As");
+                dialog->close();
+            }
+        });
+        action("actionSave")->trigger();
+        QVERIFY(asked);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QCOMPARE(file.readAll(), before);
+        // a copy elsewhere is the user's own file
+        QTemporaryDir dir;
+        const QString mine = dir.filePath(QStringLiteral("mine.curves"));
+        QVERIFY(QFile::copy(path, mine));
+        QVERIFY(window->openFile(mine));
+        QCOMPARE(window->filePath(), QFileInfo(mine).absoluteFilePath());
     }
 
     void aLockedCurveSaysWhyItDoesNotMoveAndItsStrokeIsReadOnly()
