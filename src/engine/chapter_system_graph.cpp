@@ -10,7 +10,7 @@ using std::to_string;
 
 std::string pointText(const Vec3& p)
 {
-    return "(" + formatNumber(p.x()) + ", " + formatNumber(p.y()) + ")";
+    return "(" + displayNumber(p.x()) + ", " + displayNumber(p.y()) + ")";
 }
 
 }  // namespace
@@ -54,26 +54,26 @@ LinearSystem globalCubic(const CurveSpec& spec)
         for (int end = 0; end < 2; ++end) {
             const double xv = x(i + end), y = p[static_cast<std::size_t>(i + end)].y();
             const int b = 4 * i;
-            rows.add("f" + to_string(i) + "(" + formatNumber(xv) + ") = " + formatNumber(y),
+            rows.add("f" + to_string(i) + "(" + displayNumber(xv) + ") = " + displayNumber(y),
                      {{b, 1.0}, {b + 1, xv}, {b + 2, xv * xv}, {b + 3, xv * xv * xv}}, scalarRow(y));
         }
     for (int k = 1; k < segments; ++k) {
         const double xv = x(k);
         const int l = 4 * (k - 1), r = 4 * k;
-        rows.add("C1 at x = " + formatNumber(xv),
+        rows.add("C1 at x = " + displayNumber(xv),
                  {{l + 1, 1.0}, {l + 2, 2 * xv}, {l + 3, 3 * xv * xv}, {r + 1, -1.0}, {r + 2, -2 * xv},
                   {r + 3, -3 * xv * xv}},
                  scalarRow(0.0));
-        rows.add("C2 at x = " + formatNumber(xv), {{l + 2, 2.0}, {l + 3, 6 * xv}, {r + 2, -2.0}, {r + 3, -6 * xv}},
+        rows.add("C2 at x = " + displayNumber(xv), {{l + 2, 2.0}, {l + 3, 6 * xv}, {r + 2, -2.0}, {r + 3, -6 * xv}},
                  scalarRow(0.0));
     }
     auto endRow = [&](const EndCondition& e, int segment, double xv) {
         const int b = 4 * segment;
         if (e.type == EndCondition::Type::Clamped)
-            rows.add("slope at x = " + formatNumber(xv), {{b + 1, 1.0}, {b + 2, 2 * xv}, {b + 3, 3 * xv * xv}},
+            rows.add("slope at x = " + displayNumber(xv), {{b + 1, 1.0}, {b + 2, 2 * xv}, {b + 3, 3 * xv * xv}},
                      scalarRow(e.slope));
         else
-            rows.add("f" + to_string(segment) + "''(" + formatNumber(xv) + ") = 0", {{b + 2, 2.0}, {b + 3, 6 * xv}},
+            rows.add("f" + to_string(segment) + "''(" + displayNumber(xv) + ") = 0", {{b + 2, 2.0}, {b + 3, 6 * xv}},
                      scalarRow(0.0));
     };
     endRow(spec.start, 0, x(0));

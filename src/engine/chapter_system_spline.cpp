@@ -24,7 +24,7 @@ struct KnotNames {
     {
         const int n = static_cast<int>(spec.points.size());
         if (spec.kind == CurveKind::Function)
-            return "x = " + formatNumber(spec.points[static_cast<std::size_t>(k)].x());
+            return "x = " + displayNumber(spec.points[static_cast<std::size_t>(k)].x());
         return "p" + to_string(k % n);
     }
     // "(2, 2)" for a graph, "p2" for a parametric curve
@@ -33,7 +33,7 @@ struct KnotNames {
         const int n = static_cast<int>(spec.points.size());
         const Vec3& p = spec.points[static_cast<std::size_t>(k % n)];
         if (spec.kind == CurveKind::Function)
-            return "(" + formatNumber(p.x()) + ", " + formatNumber(p.y()) + ")";
+            return "(" + displayNumber(p.x()) + ", " + displayNumber(p.y()) + ")";
         return "p" + to_string(k % n);
     }
 };

@@ -21,4 +21,13 @@ std::string formatNumber(double value)
     return std::string(buffer, result.ptr);
 }
 
+std::string displayNumber(double value, int digits)
+{
+    if (!std::isfinite(value))
+        return formatNumber(value);
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value == 0.0 ? 0.0 : value, std::chars_format::general, digits);
+    return std::string(buffer, result.ptr);
+}
+
 }  // namespace curves::engine

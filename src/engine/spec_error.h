@@ -17,5 +17,8 @@ struct SpecError {
 
 // Shortest text that reads back to the same double ("0.1", "2", "1e+300", "nan", "inf").
 [[nodiscard]] std::string formatNumber(double value);
+// A number for reading rather than for round trips: at most `digits` significant digits, no
+// trailing zeros ("3.84648", "12", "1e-07"); labels of the chapter's systems use it.
+[[nodiscard]] std::string displayNumber(double value, int digits = 6);
 
 }  // namespace curves::engine

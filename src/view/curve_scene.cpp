@@ -81,7 +81,10 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
     rebuildItems();
 }
 
-CurveScene::~CurveScene() = default;
+CurveScene::~CurveScene()
+{
+    cancelGesture();  // puts a dragged point back while the items that hear of it still exist
+}
 
 void CurveScene::rebuildItems()
 {

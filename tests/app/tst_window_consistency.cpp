@@ -4,6 +4,7 @@
 // keeps its stroke fields read-only.
 
 #include "app/main_window.h"
+#include "app/panels/equations_panel.h"
 #include "app/panels/points_panel.h"
 #include "app/panels/properties_panel.h"
 #include "engine/analysis.h"
@@ -22,7 +23,9 @@
 #include <QStatusBar>
 #include <QTableView>
 #include <QTemporaryDir>
+#include <QRegularExpression>
 #include <QTest>
+#include <QTextBrowser>
 #include <QUndoView>
 #include <QTimer>
 
@@ -331,6 +334,28 @@ private slots:
         QVERIFY(QFile::copy(path, mine));
         QVERIFY(window->openFile(mine));
         QCOMPARE(window->filePath(), QFileInfo(mine).absoluteFilePath());
+    }
+
+    void equationLabelsAreRoundedDuringADrag()
+    {
+        open(QStringLiteral("chapter-function-spline.curves"));
+        const QPoint from = toViewport(*window, curve(0).spec.points[1]);
+        drag(viewport(), from, from + QPoint(7, 3), 3, false);
+        QTest::qWait(80);  // the panel refreshes from a short timer
+        send(viewport(), QEvent::MouseButtonRelease, from + QPoint(7, 3), Qt::LeftButton, Qt::NoButton);
+        const QString text = window->equationsPanel()->browser()->toPlainText();
+        // the numbers in the row labels, "f1(2.01478) = 2.00651", "C1 at x = 2.01478"
+        const QRegularExpression labelled(QStringLiteral("(?:f\\d+\\(|= |x = )(-?[0-9.e+-]+)"));
+        int seen = 0;
+        for (auto it = labelled.globalMatch(text); it.hasNext(); ++seen) {
+            const QString number = it.next().captured(1);
+            QString digits = number.section(QLatin1Char('e'), 0, 0);
+            digits.remove(QLatin1Char('-')).remove(QLatin1Char('.'));
+            while (digits.startsWith(QLatin1Char('0')))
+                digits.remove(0, 1);
+            QVERIFY2(digits.size() <= 6, qPrintable(number));
+        }
+        QVERIFY(seen >= 8);
     }
 
     void aLockedCurveSaysWhyItDoesNotMoveAndItsStrokeIsReadOnly()

@@ -110,6 +110,15 @@ private slots:
         compareMatrix(system->rhs, y);
         QCOMPARE(system->rowLabels[6], std::string("C1 at x = 2"));
         QCOMPARE(system->rowLabels[11], std::string("slope at x = 8"));
+        // labels are for reading: a dragged point's coordinates are rounded to 6 digits
+        CurveSpec dragged = functionExample();
+        dragged.points[1] = Vec3(3.846477132262052, 2.0000000000000004, 0);
+        const auto labelled = chapterSystem(dragged, SystemForm::GlobalCubic, 16);
+        QVERIFY(labelled);
+        QCOMPARE(labelled->rowLabels[1], std::string("f0(3.84648) = 2"));
+        QCOMPARE(displayNumber(-1.0 / 3.0), std::string("-0.333333"));
+        QCOMPARE(displayNumber(1e-7), std::string("1e-07"));
+        QCOMPARE(displayNumber(-0.0), std::string("0"));
 
         const Eigen::MatrixXd a = solveDense(*system);
         const Eigen::MatrixXd expected = globalCoefficients();
