@@ -3,6 +3,7 @@ add_library(curves_io STATIC
     drawing.cpp
     dxf_writer.cpp
     exporter.cpp
+    json_syntax_error.cpp
     painted_drawing.cpp
     project_file.cpp
     project_reader.cpp

@@ -1,5 +1,7 @@
 #include "io/project_reader.h"
 
+#include "io/json_syntax_error.h"
+
 #include "engine/piecewise_curve.h"
 #include "engine/validate.h"
 
@@ -283,17 +285,6 @@ private:
     qint64 m_points = 0;
 };
 
-Error syntaxError(const QByteArray& json, const QJsonParseError& e, const QString& source)
-{
-    const QByteArray before = json.left(e.offset);
-    const qsizetype line = before.count('\n') + 1;
-    const qsizetype column = e.offset - (before.lastIndexOf('\n') + 1) + 1;
-    QString message = tr("not valid JSON: %1").arg(e.errorString());
-    if (e.error == QJsonParseError::IllegalNumber)
-        message += tr(" (numbers must be finite and within the range of a double)");
-    return {source, tr("line %1, column %2").arg(line).arg(column), message};
-}
-
 }  // namespace
 
 std::variant<LoadedProject, Error> readProject(const QByteArray& json, const QString& source, qint64 pointLimit)
@@ -303,7 +294,7 @@ std::variant<LoadedProject, Error> readProject(const QByteArray& json, const QSt
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
     if (parseError.error != QJsonParseError::NoError)
-        return syntaxError(json, parseError, source);
+        return jsonSyntaxError(json, parseError, source);
     if (!doc.isObject())
         return Error{source, QString(), tr("expected a JSON object with \"format\": \"curve-designer\"")};
     try {

@@ -358,6 +358,15 @@ private slots:
         QVERIFY(seen >= 8);
     }
 
+    void aMissingCommaIsExplainedWhereItIs()
+    {
+        const QString bad = QStringLiteral(CURVES_TEST_DATA "/bad/missing-comma.curves");
+        QString shown;
+        curves::test::answerNextMessageBox(QMessageBox::Ok, &shown);
+        QVERIFY(!window->openFile(bad));
+        QCOMPARE(shown, bad + QStringLiteral(": line 5, column 76: expected ',' or '}' after the value of \"points\" (curves[0].points)"));
+    }
+
     void aLockedCurveSaysWhyItDoesNotMoveAndItsStrokeIsReadOnly()
     {
         open(QStringLiteral("chapter-catmull-rom.curves"));

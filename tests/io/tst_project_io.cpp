@@ -8,6 +8,7 @@
 #include "support/bad_files.h"
 
 #include <QDir>
+#include <QFile>
 #include <QJsonDocument>
 #include <QTemporaryDir>
 #include <QTest>
@@ -199,6 +200,38 @@ private slots:
                 got = problem->text();
             QCOMPARE(got, path + QStringLiteral(": ") + message);
         }
+    }
+
+    void aMissingCommaOrBracketIsNamedWhereverItIs()
+    {
+        // every structural comma of every example, removed in turn: the message says what was
+        // expected after which value; every closing bracket removed: where the file ends inside
+        QDir examples(QStringLiteral(CURVES_SOURCE_DIR "/resources/examples"));
+        int checked = 0;
+        for (const QString& name : examples.entryList({QStringLiteral("*.curves")})) {
+            QFile f(examples.filePath(name));
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            const QByteArray json = f.readAll();
+            for (qsizetype i = 0; i < json.size(); ++i) {
+                const char c = json[i];
+                if (c != ',' && c != ']' && c != '}')
+                    continue;
+                QByteArray broken = json;
+                broken.remove(i, 1);
+                QJsonParseError e;
+                QJsonDocument::fromJson(broken, &e);
+                if (e.error == QJsonParseError::NoError)
+                    continue;  // a comma inside a name
+                const auto r = io::readProject(broken, name);
+                QVERIFY(std::holds_alternative<io::Error>(r));
+                const QString message = std::get<io::Error>(r).message;
+                const bool named = message.startsWith(QStringLiteral("expected ',' or ")) || message.startsWith(QStringLiteral("the file ends inside "));
+                QVERIFY2(named || c != ',', qPrintable(name + QStringLiteral(" without the character at %1: ").arg(i) + message));
+                QVERIFY2(!std::get<io::Error>(r).location.isEmpty(), qPrintable(message));
+                ++checked;
+            }
+        }
+        QVERIFY(checked > 200);
     }
 };
 

@@ -1,0 +1,16 @@
+#pragma once
+// A JSON syntax error said as a person would: where in the document it is (the JSON path of the
+// value before it) and what was expected there, e.g. `line 5, column 62: expected ',' or '}'
+// after the value of "points" (curves[0].points)` for a missing comma, where Qt's parser says
+// only "unterminated object". Errors it cannot place better keep Qt's wording.
+
+#include "io/io_error.h"
+
+#include <QByteArray>
+#include <QJsonParseError>
+
+namespace curves::io {
+
+[[nodiscard]] Error jsonSyntaxError(const QByteArray& json, const QJsonParseError& error, const QString& source);
+
+}  // namespace curves::io
