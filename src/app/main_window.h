@@ -91,6 +91,7 @@ private:
     bool saveAsDialog();
     void exportDialog();
     void printPreview();
+    [[nodiscard]] QString displayName() const;  // the file's name, or the example's, or empty
     void print();
     void addRecentFile(const QString& path);
     void rebuildRecentMenu();

@@ -9,6 +9,7 @@
 #include "ui_main_window.h"
 #include "view/curve_view.h"
 
+#include <QCheckBox>
 #include <QDir>
 #include <QFile>
 #include <QFileDialog>
@@ -23,6 +24,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTimer>
+#include <QVBoxLayout>
 
 #include <algorithm>
 
@@ -186,28 +188,53 @@ void MainWindow::exportDialog()
         statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(dialog.path()).fileName()), 4000);
 }
 
+namespace {
+
+PrintOptions savedPrintOptions()
+{
+    QSettings settings;
+    return {settings.value(QStringLiteral("print/fitToPage"), false).toBool(), settings.value(QStringLiteral("print/ruler"), true).toBool()};
+}
+
+void savePrintOptions(const PrintOptions& options)
+{
+    QSettings settings;
+    settings.setValue(QStringLiteral("print/fitToPage"), options.fitToPage);
+    settings.setValue(QStringLiteral("print/ruler"), options.ruler);
+}
+
+}  // namespace
+
+QString MainWindow::displayName() const
+{
+    return m_path.isEmpty() ? m_untitledName : QFileInfo(m_path).fileName();
+}
+
 void MainWindow::printPreview()
 {
     QPrinter printer(QPrinter::HighResolution);
     QPrintPreviewDialog preview(&printer, this);
     preview.setObjectName(QStringLiteral("printPreview"));
-    QSettings settings;
-    bool fit = settings.value(QStringLiteral("print/fitToPage"), false).toBool();
-    // true scale unless asked: a toggle on the preview's own toolbar
+    PrintOptions options = savedPrintOptions();
+    // true scale with a ruler unless asked otherwise: toggles on the preview's own toolbar
     if (auto* toolbar = preview.findChild<QToolBar*>()) {
-        QAction* fitAction = toolbar->addAction(tr("Fit to Page"));
-        fitAction->setCheckable(true);
-        fitAction->setChecked(fit);
-        fitAction->setToolTip(tr("Scale the drawing to the page instead of printing it at true size (1:1)"));
-        connect(fitAction, &QAction::toggled, &preview, [&fit, &preview](bool on) {
-            fit = on;
-            QSettings().setValue(QStringLiteral("print/fitToPage"), on);
-            if (auto* widget = preview.findChild<QPrintPreviewWidget*>())
-                widget->updatePreview();
-        });
+        auto toggle = [&](const QString& text, const QString& tip, bool PrintOptions::*field) {
+            QAction* a = toolbar->addAction(text);
+            a->setCheckable(true);
+            a->setChecked(options.*field);
+            a->setToolTip(tip);
+            connect(a, &QAction::toggled, &preview, [&options, &preview, field](bool on) {
+                options.*field = on;
+                savePrintOptions(options);
+                if (auto* widget = preview.findChild<QPrintPreviewWidget*>())
+                    widget->updatePreview();
+            });
+        };
+        toggle(tr("Fit to Page"), tr("Scale the drawing to the page instead of printing it at true size (1:1)"), &PrintOptions::fitToPage);
+        toggle(tr("Ruler"), tr("Print a calibration ruler at true size in the footer, to check the printer's scale"), &PrintOptions::ruler);
     }
     connect(&preview, &QPrintPreviewDialog::paintRequested, this,
-            [this, &fit](QPrinter* p) { printDrawing(*p, m_document.project(), QFileInfo(m_path).fileName(), fit); });
+            [this, &options](QPrinter* p) { printDrawing(*p, m_document.project(), displayName(), options); });
     preview.exec();
 }
 
@@ -215,9 +242,26 @@ void MainWindow::print()
 {
     QPrinter printer(QPrinter::HighResolution);
     QPrintDialog dialog(&printer, this);
-    if (dialog.exec() == QDialog::Accepted)
-        printDrawing(printer, m_document.project(), QFileInfo(m_path).fileName(),
-                     QSettings().value(QStringLiteral("print/fitToPage"), false).toBool());
+    // the drawing's own options, on a tab of the print dialog
+    PrintOptions options = savedPrintOptions();
+    auto* tab = new QWidget;
+    tab->setWindowTitle(tr("Drawing"));
+    auto* fit = new QCheckBox(tr("Fit to page (otherwise at true size, 1:1)"), tab);
+    fit->setObjectName(QStringLiteral("printFitToPage"));
+    fit->setChecked(options.fitToPage);
+    auto* ruler = new QCheckBox(tr("Calibration ruler in the footer"), tab);
+    ruler->setObjectName(QStringLiteral("printRuler"));
+    ruler->setChecked(options.ruler);
+    auto* layout = new QVBoxLayout(tab);
+    layout->addWidget(fit);
+    layout->addWidget(ruler);
+    layout->addStretch();
+    dialog.setOptionTabs({tab});
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    options = {fit->isChecked(), ruler->isChecked()};
+    savePrintOptions(options);
+    printDrawing(printer, m_document.project(), displayName(), options);
 }
 
 void MainWindow::addRecentFile(const QString& path)

@@ -21,6 +21,7 @@
 
 #include <QAbstractButton>
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
@@ -344,7 +345,7 @@ private slots:
         printer.setOutputFormat(QPrinter::PdfFormat);
         printer.setOutputFileName(dir.filePath(QStringLiteral("print.pdf")));
         printer.setPageSize(QPageSize(QPageSize::A4));
-        app::printDrawing(printer, p, QStringLiteral("ruler.curves"), false);
+        app::printDrawing(printer, p, QStringLiteral("ruler.curves"), {false, false});
         QProcess render;
         render.start(QStringLiteral("pdftoppm"), {QStringLiteral("-png"), QStringLiteral("-r"), QStringLiteral("25.4"), QStringLiteral("-singlefile"),
                                                   dir.filePath(QStringLiteral("print.pdf")), dir.filePath(QStringLiteral("print"))});
@@ -365,20 +366,92 @@ private slots:
         QVERIFY(QString::fromUtf8(text.readAllStandardOutput()).contains(QStringLiteral("ruler.curves — scale 1:1 (mm)")));
     }
 
+    void printingPutsATrueSizeRulerInTheFooter()
+    {
+        for (const model::Units units : {model::Units::Millimetres, model::Units::Inches}) {
+            QTemporaryDir dir;
+            model::Project p;
+            p.units = units;
+            model::CurveData c;
+            c.spec.kind = engine::CurveKind::Natural;
+            c.spec.points = {Vec3(0, 0, 0), Vec3(20, 10, 0)};
+            p.curves.push_back(c);
+            QPrinter printer(QPrinter::HighResolution);
+            printer.setOutputFormat(QPrinter::PdfFormat);
+            printer.setOutputFileName(dir.filePath(QStringLiteral("ruler.pdf")));
+            printer.setPageSize(QPageSize(QPageSize::A4));
+            app::printDrawing(printer, p, QStringLiteral("r.curves"), {true, true});  // fitted: the ruler stays true size
+            QProcess render;
+            render.start(QStringLiteral("pdftoppm"), {QStringLiteral("-png"), QStringLiteral("-r"), QStringLiteral("254"), QStringLiteral("-singlefile"),
+                                                      dir.filePath(QStringLiteral("ruler.pdf")), dir.filePath(QStringLiteral("ruler"))});
+            QVERIFY(render.waitForFinished(30000));
+            const QImage page(dir.filePath(QStringLiteral("ruler.png")));  // ten pixels per millimetre
+            QVERIFY(!page.isNull());
+            // the baseline: the longest dark run of a row in the bottom 30 mm
+            int bestLength = 0, baseline = -1, start = 0;
+            for (int y = page.height() - 300; y < page.height(); ++y)
+                for (int x = 0, run = 0; x < page.width(); ++x) {
+                    run = qGray(page.pixel(x, y)) < 128 ? run + 1 : 0;
+                    if (run > bestLength) {
+                        bestLength = run;
+                        baseline = y;
+                        start = x - run + 1;
+                    }
+                }
+            const bool inches = units == model::Units::Inches;
+            const double expected = inches ? 1016.0 : 1000.0;  // 4 in or 100 mm
+            QVERIFY2(std::abs(bestLength - expected) <= 4, qPrintable(QStringLiteral("%1 px").arg(bestLength)));
+            // ticks: dark runs just above the baseline, every mm (every 1/16 in)
+            int ticks = 0;
+            const int y = baseline - 6;
+            for (int x = start - 3, dark = 0; x <= start + bestLength + 3; ++x) {
+                const bool d = qGray(page.pixel(x, y)) < 160;
+                ticks += d && !dark ? 1 : 0;
+                dark = d;
+            }
+            QCOMPARE(ticks, inches ? 65 : 101);
+            QProcess text;
+            text.start(QStringLiteral("pdftotext"), {dir.filePath(QStringLiteral("ruler.pdf")), QStringLiteral("-")});
+            QVERIFY(text.waitForFinished(30000));
+            QVERIFY(QString::fromUtf8(text.readAllStandardOutput()).contains(inches ? QStringLiteral("4 in: measure it") : QStringLiteral("100 mm: measure it")));
+        }
+    }
+
     void thePrintPreviewOpensFromTheWindow()
     {
         open(QStringLiteral("closed-natural.curves"));
         bool seen = false;
+        QStringList toggles;
         QTimer::singleShot(200, [&] {
             auto* preview = qobject_cast<QPrintPreviewDialog*>(QApplication::activeModalWidget());
             seen = preview != nullptr;
-            if (preview) {
-                QVERIFY(preview->findChild<QToolBar*>()->actions().last()->text() == QStringLiteral("Fit to Page"));
-                preview->reject();
-            }
+            if (!preview)
+                return;
+            for (QAction* a : preview->findChild<QToolBar*>()->actions())
+                if (a->isCheckable() && (a->text() == QStringLiteral("Fit to Page") || a->text() == QStringLiteral("Ruler"))) {
+                    toggles << a->text() + (a->isChecked() ? QStringLiteral(" on") : QStringLiteral(" off"));
+                    if (a->text() == QStringLiteral("Ruler"))
+                        a->setChecked(false);  // remembered for the next print
+                }
+            preview->reject();
         });
         action("actionPrintPreview")->trigger();
         QVERIFY(seen);
+        QCOMPARE(toggles, (QStringList{QStringLiteral("Fit to Page off"), QStringLiteral("Ruler on")}));
+        QCOMPARE(QSettings().value(QStringLiteral("print/ruler")).toBool(), false);
+        // the print dialog offers the same on a tab of its own
+        bool offered = false;
+        QTimer::singleShot(200, [&] {
+            QWidget* dialog = QApplication::activeModalWidget();
+            if (!dialog)
+                return;
+            auto* ruler = dialog->findChild<QCheckBox*>(QStringLiteral("printRuler"));
+            offered = ruler && !ruler->isChecked() && dialog->findChild<QCheckBox*>(QStringLiteral("printFitToPage"));
+            dialog->close();
+        });
+        action("actionPrint")->trigger();
+        QVERIFY(offered);
+        QSettings().remove(QStringLiteral("print/ruler"));
     }
 
     void copyPasteAndCutCurves()
