@@ -21,7 +21,8 @@ Drawing collectDrawing(const model::Project& project, const ExportOptions& optio
     Drawing d;
     d.title = project.title;
     d.units = project.units;
-    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300, widest = 0.0;
+    engine::Box bounds;
+    double widest = 0.0;
     for (const model::CurveData& c : project.curves) {
         const bool chosen = options.curves == ExportOptions::Curves::All ||
                             (options.curves == ExportOptions::Curves::Visible && c.visible) ||
@@ -41,28 +42,20 @@ Drawing collectDrawing(const model::Project& project, const ExportOptions& optio
         if (!drawn.exact)
             d.notes << tr("%1 is a polynomial of degree above 3, exported as cubic pieces within %2 %3 of it")
                            .arg(c.name).arg(drawn.approximationError, 0, 'g', 3).arg(model::unitsName(project.units));
-        const engine::Box box = engine::boundingBox(*curve);
-        x0 = std::min(x0, box.min.x());
-        y0 = std::min(y0, box.min.y());
-        x1 = std::max(x1, box.max.x());
-        y1 = std::max(y1, box.max.y());
-        for (const engine::Vec3& p : drawn.controlPoints) {
-            x0 = std::min(x0, p.x());
-            y0 = std::min(y0, p.y());
-            x1 = std::max(x1, p.x());
-            y1 = std::max(y1, p.y());
-        }
+        bounds.include(engine::boundingBox(*curve));
+        bounds.include(engine::boundingBox(std::span<const engine::Vec3>(drawn.controlPoints)));
         widest = std::max(widest, c.style.width);
         d.curves.push_back(std::move(drawn));
     }
     if (d.curves.empty())
         return d;
     // half the widest stroke, and room for the control point markers (0.4% of the diagonal)
-    const double pad = std::max(widest / 2.0, options.controlPoints ? 0.006 * std::hypot(x1 - x0, y1 - y0) : 0.0);
-    d.minX = x0 - pad;
-    d.minY = y0 - pad;
-    d.maxX = x1 + pad;
-    d.maxY = y1 + pad;
+    const engine::Vec3 extent = bounds.max - bounds.min;
+    const double pad = std::max(widest / 2.0, options.controlPoints ? 0.006 * std::hypot(extent.x(), extent.y()) : 0.0);
+    d.minX = bounds.min.x() - pad;
+    d.minY = bounds.min.y() - pad;
+    d.maxX = bounds.max.x() + pad;
+    d.maxY = bounds.max.y() + pad;
     return d;
 }
 

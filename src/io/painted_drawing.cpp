@@ -1,5 +1,7 @@
 #include "io/painted_drawing.h"
 
+#include "io/output_coordinates.h"
+
 #include <QBuffer>
 #include <QCoreApplication>
 #include <QImage>
@@ -23,7 +25,7 @@ QString tr(const char* text)
 
 QPainterPath pathOf(const DrawnCurve& c, const Placement& p, double minX, double maxY)
 {
-    auto at = [&](const engine::Vec3& v) { return p.origin + QPointF(v.x() - minX, maxY - v.y()) * p.scale; };
+    auto at = [&](const engine::Vec3& v) { return onPage(v, minX, maxY, p.origin, p.scale); };
     QPainterPath path;
     path.moveTo(at(c.pieces.front().p0));
     for (const engine::CubicBezier& z : c.pieces)
@@ -57,7 +59,7 @@ void paintDrawing(QPainter& painter, const Drawing& d, const Placement& p, doubl
         painter.setPen(pen);
         QPolygonF polygon;
         for (const engine::Vec3& v : c.controlPoints)
-            polygon << p.origin + QPointF(v.x() - d.minX, d.maxY - v.y()) * p.scale;
+            polygon << onPage(v, d.minX, d.maxY, p.origin, p.scale);
         painter.drawPolyline(polygon);
         pen.setStyle(Qt::SolidLine);
         painter.setPen(pen);

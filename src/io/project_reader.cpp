@@ -10,6 +10,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLocale>
+#include <QStringList>
 
 #include <cmath>
 #include <initializer_list>
@@ -23,6 +24,25 @@ using engine::Vec3;
 QString tr(const char* text)
 {
     return QCoreApplication::translate("ProjectReader", text);
+}
+
+// "polynomial, function, ..., bspline": the names the engine reads, in its order
+QString kindNames()
+{
+    QStringList names;
+    for (engine::CurveKind k : engine::allCurveKinds)
+        names << QString::fromLatin1(engine::kindName(k).data(), qsizetype(engine::kindName(k).size()));
+    return names.join(QStringLiteral(", "));
+}
+
+// "\"uniform\", \"chordal\" or \"centripetal\""
+QString parameterizationNames()
+{
+    QStringList names;
+    for (engine::Parameterization p : engine::allParameterizations)
+        names << QStringLiteral("\"%1\"").arg(QString::fromLatin1(engine::parameterizationName(p).data(), qsizetype(engine::parameterizationName(p).size())));
+    const QString last = names.takeLast();
+    return names.join(QStringLiteral(", ")) + tr(" or ") + last;
 }
 
 // Thrown inside the reader only, caught in readProject: the module returns values.
@@ -241,8 +261,8 @@ private:
         const QJsonValue kind = get("kind");
         const auto k = engine::kindFromName(kind.toString().toStdString());
         if (!kind.isString() || !k)
-            throw Failure{field("kind"), kind.isUndefined() ? tr("missing; expected one of polynomial, function, natural, hermite, catmull-rom, cardinal, bezier, bspline")
-                                                            : tr("unknown kind %1; expected one of polynomial, function, natural, hermite, catmull-rom, cardinal, bezier, bspline").arg(describe(kind))};
+            throw Failure{field("kind"), kind.isUndefined() ? tr("missing; expected one of %1").arg(kindNames())
+                                                            : tr("unknown kind %1; expected one of %2").arg(describe(kind), kindNames())};
         engine::CurveSpec& spec = c.spec;
         spec.kind = *k;
         int dimension = 0;
@@ -265,7 +285,7 @@ private:
         if (has("parameterization")) {
             const auto p = engine::parameterizationFromName(get("parameterization").toString().toStdString());
             if (!p)
-                throw Failure{field("parameterization"), tr("expected \"uniform\", \"chordal\" or \"centripetal\", got %1").arg(describe(get("parameterization")))};
+                throw Failure{field("parameterization"), tr("expected %1, got %2").arg(parameterizationNames(), describe(get("parameterization")))};
             spec.parameterization = *p;
         }
         if (has("tension"))

@@ -1,5 +1,6 @@
 #include "io/svg_writer.h"
 
+#include "io/output_coordinates.h"
 #include "io/project_writer.h"
 
 #include <cmath>
@@ -17,7 +18,7 @@ QByteArray escaped(const QString& s)
 
 QByteArray xy(const Vec3& p)
 {
-    return formatNumber(p.x()) + ' ' + formatNumber(-p.y());  // SVG's y points down
+    return formatNumber(p.x()) + ' ' + formatNumber(svgY(p.y()));
 }
 
 // "curve-3-leaf" from a name: an XML id that stays unique by its index.
@@ -55,7 +56,7 @@ QByteArray svgDocument(const Drawing& d)
     QByteArray out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     out += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + formatNumber(w) + unit +
            "\" height=\"" + formatNumber(h) + unit + "\" viewBox=\"" + formatNumber(d.minX) + ' ' +
-           formatNumber(-d.maxY) + ' ' + formatNumber(w) + ' ' + formatNumber(h) + "\">\n";
+           formatNumber(svgY(d.maxY)) + ' ' + formatNumber(w) + ' ' + formatNumber(h) + "\">\n";
     out += "  <title>" + escaped(d.title.isEmpty() ? QStringLiteral("Curve Designer drawing") : d.title) + "</title>\n";
     for (std::size_t i = 0; i < d.curves.size(); ++i) {
         const DrawnCurve& c = d.curves[i];
@@ -77,11 +78,11 @@ QByteArray svgDocument(const Drawing& d)
                 continue;
             QByteArray points;
             for (const Vec3& p : c.controlPoints)
-                points += (points.isEmpty() ? "" : " ") + formatNumber(p.x()) + ',' + formatNumber(-p.y());
+                points += (points.isEmpty() ? "" : " ") + formatNumber(p.x()) + ',' + formatNumber(svgY(p.y()));
             out += "    <polyline id=\"" + elementId(i, c.name) + "-polygon\" stroke-dasharray=\"" + formatNumber(diagonal * 0.004) +
                    "\" points=\"" + points + "\"/>\n";
             for (const Vec3& p : c.controlPoints)
-                out += "    <circle cx=\"" + formatNumber(p.x()) + "\" cy=\"" + formatNumber(-p.y()) + "\" r=\"" + radius +
+                out += "    <circle cx=\"" + formatNumber(p.x()) + "\" cy=\"" + formatNumber(svgY(p.y())) + "\" r=\"" + radius +
                        "\" fill=\"#ffffff\"/>\n";
         }
         out += "  </g>\n";

@@ -390,7 +390,8 @@ void CurveScene::mousePressEvent(QGraphicsSceneMouseEvent* event)
 void CurveScene::mouseMoveEvent(QGraphicsSceneMouseEvent* event)
 {
     const QPointF pos = event->scenePos();
-    emit cursorMoved(QPointF(pos.x(), -pos.y()));
+    const engine::Vec3 at = fromScene(pos);
+    emit cursorMoved(QPointF(at.x(), at.y()));
     if (m_drag.active && m_drag.band) {
         m_drag.bandItem->setRect(QRectF(m_drag.pressPos, pos).normalized());
     } else if (m_drag.active && (event->buttons() & Qt::LeftButton)) {

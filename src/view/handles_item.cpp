@@ -91,16 +91,13 @@ void HandlesItem::refresh()
     QRectF r;
     if (n > 0) {
         cache(0, n - 1);
-        double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-        for (std::size_t i = 0; i < n; ++i)
-            for (const QPointF& q : {m_points[i], m_knobs[i]}) {
-                x0 = std::min(x0, q.x());
-                y0 = std::min(y0, q.y());
-                x1 = std::max(x1, q.x());
-                y1 = std::max(y1, q.y());
-            }
+        const auto& spec = c->spec;
+        engine::Box box = engine::boundingBox(std::span<const engine::Vec3>(spec.points));
+        if (spec.kind == CurveKind::Hermite)  // the tangent knobs, at p + m / 3
+            for (std::size_t i = 0; i < n && i < spec.tangents.size(); ++i)
+                box.include(engine::Vec3(spec.points[i] + spec.tangents[i] / 3.0));
         const double pad = 2 * hitPixels * m_pixel;
-        r = QRectF(QPointF(x0, y0), QPointF(x1, y1)).adjusted(-pad, -pad, pad, pad);
+        r = sceneRect(box).adjusted(-pad, -pad, pad, pad);
     }
     if (r != m_bounds) {
         prepareGeometryChange();
