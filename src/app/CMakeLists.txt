@@ -12,6 +12,7 @@ add_library(curves_app STATIC
     main_window.cpp
     main_window_files.cpp
     main_window_menus.cpp
+    preferences_dialog.cpp
     print_drawing.cpp
     shortcuts.cpp
     panels/curves_panel.cpp

@@ -1,15 +1,12 @@
 #include "app/dialogs.h"
 
 #include <QAction>
-#include <QComboBox>
 #include <QCoreApplication>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QFile>
-#include <QFormLayout>
 #include <QMainWindow>
 #include <QMessageBox>
-#include <QSettings>
 #include <QTextBrowser>
 #include <QVBoxLayout>
 
@@ -42,26 +39,6 @@ void showText(QWidget* parent, const QString& title, const QString& markdownOrHt
 }
 
 }  // namespace
-
-void showPreferences(QWidget* parent)
-{
-    QDialog dialog(parent);
-    dialog.setWindowTitle(tr("Preferences"));
-    auto* units = new QComboBox(&dialog);
-    units->addItem(tr("Millimetres (mm)"), QStringLiteral("mm"));
-    units->addItem(tr("Inches (in)"), QStringLiteral("in"));
-    units->addItem(tr("Pixels (px, 1/96 in)"), QStringLiteral("px"));
-    QSettings settings;
-    units->setCurrentIndex(std::max(0, units->findData(settings.value(QStringLiteral("new/units"), QStringLiteral("mm")))));
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
-    QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-    QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-    auto* form = new QFormLayout(&dialog);
-    form->addRow(tr("Units of new drawings"), units);
-    form->addRow(buttons);
-    if (dialog.exec() == QDialog::Accepted)
-        settings.setValue(QStringLiteral("new/units"), units->currentData());
-}
 
 void showAbout(QWidget* parent)
 {

@@ -1,12 +1,11 @@
 #pragma once
-// Small dialogs of the Help and Edit menus.
+// Small dialogs of the Help menu.
 
 class QMainWindow;
 class QWidget;
 
 namespace curves::app {
 
-void showPreferences(QWidget* parent);
 void showAbout(QWidget* parent);
 void showShortcuts(QMainWindow* window);
 void showFileFormat(QWidget* parent);

@@ -1,22 +1,21 @@
 #pragma once
-// File > Export: the target file and its format (SVG, PDF, PNG, DXF), which curves (all,
-// visible, the current one), whether to draw the control points, and for PDF the page,
-// orientation, scale (1:1 or fit) and margins, for PNG the resolution or width and background.
-// It says which curves are left out or approximated, and remembers its choices.
+// File > Export (its form is ui/export_dialog.ui): the target file and its format (SVG, PDF, PNG,
+// DXF), which curves (all, visible, the current one), whether to draw the control points, and
+// for PDF the page, orientation, scale (1:1 or fit) and margins, for PNG the resolution or width
+// and background. It says which curves are left out or approximated, and remembers its choices.
 
 #include "io/drawing.h"
 #include "model/document.h"
 
 #include <QDialog>
 
+#include <memory>
+
 class QButtonGroup;
-class QCheckBox;
-class QComboBox;
-class QDoubleSpinBox;
-class QLabel;
-class QLineEdit;
-class QSpinBox;
-class QGroupBox;
+
+namespace Ui {
+class ExportDialog;
+}
 
 namespace curves::app {
 
@@ -27,6 +26,7 @@ class ExportDialog final : public QDialog {
 public:
     ExportDialog(const model::Document& document, model::CurveId current, const QString& suggestedPath,
                  QWidget* parent = nullptr);
+    ~ExportDialog() override;
 
     [[nodiscard]] QString path() const;
     [[nodiscard]] io::ExportOptions options() const;
@@ -35,26 +35,15 @@ public:
     void accept() override;  // remembers the choices
 
 private:
+    void restoreChoices(const QString& suggestedPath);
     void browse();
     void formatChanged();
     void updateNotes();
 
     const model::Document& m_document;
     model::CurveId m_current;
-    QLineEdit* m_path;
-    QComboBox* m_format;
+    std::unique_ptr<Ui::ExportDialog> m_ui;
     QButtonGroup* m_which;
-    QCheckBox* m_controlPoints;
-    QGroupBox* m_pdf;
-    QComboBox* m_page;
-    QCheckBox* m_landscape;
-    QCheckBox* m_fit;
-    QDoubleSpinBox* m_margin;
-    QGroupBox* m_png;
-    QDoubleSpinBox* m_dpi;
-    QSpinBox* m_width;
-    QCheckBox* m_transparent;
-    QLabel* m_notes;
 };
 
 }  // namespace curves::app

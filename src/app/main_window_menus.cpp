@@ -3,6 +3,7 @@
 #include "app/main_window.h"
 
 #include "app/dialogs.h"
+#include "app/preferences_dialog.h"
 #include "app/shortcuts.h"
 #include "io/project_reader.h"
 #include "io/project_writer.h"
@@ -98,7 +99,7 @@ void MainWindow::connectActions()
     connect(ui.actionPaste, &QAction::triggered, this, &MainWindow::pasteCurves);
     connect(ui.actionDelete, &QAction::triggered, this, &MainWindow::deleteSelection);
     connect(ui.actionSelectAll, &QAction::triggered, m_selection.get(), &model::Selection::selectAllPoints);
-    connect(ui.actionPreferences, &QAction::triggered, this, [this] { showPreferences(this); });
+    connect(ui.actionPreferences, &QAction::triggered, this, [this] { PreferencesDialog(this).exec(); });
     connect(ui.actionZoomIn, &QAction::triggered, m_view, &view::CurveView::zoomIn);
     connect(ui.actionZoomOut, &QAction::triggered, m_view, &view::CurveView::zoomOut);
     connect(ui.actionZoomToFit, &QAction::triggered, m_view, &view::CurveView::zoomToFit);

@@ -491,7 +491,19 @@ private slots:
 
     void newDrawingsUseThePreferredUnits()
     {
-        QSettings().setValue(QStringLiteral("new/units"), QStringLiteral("in"));
+        bool shown = false;
+        QTimer::singleShot(0, [&shown] {  // chosen in Edit > Preferences
+            auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+            auto* units = dialog ? dialog->findChild<QComboBox*>(QStringLiteral("units")) : nullptr;
+            if (!units)
+                return;
+            shown = true;
+            units->setCurrentIndex(units->findData(QStringLiteral("in")));
+            dialog->accept();
+        });
+        action("actionPreferences")->trigger();
+        QVERIFY(shown);
+        QCOMPARE(QSettings().value(QStringLiteral("new/units")).toString(), QStringLiteral("in"));
         action("actionNew")->trigger();
         QCOMPARE(window->document().project().units, model::Units::Inches);
         QSettings().remove(QStringLiteral("new/units"));

@@ -1,0 +1,30 @@
+#include "app/preferences_dialog.h"
+
+#include "ui_preferences_dialog.h"
+
+#include <QSettings>
+
+namespace curves::app {
+
+PreferencesDialog::PreferencesDialog(QWidget* parent) : QDialog(parent), m_ui(std::make_unique<Ui::PreferencesDialog>())
+{
+    m_ui->setupUi(this);
+    setObjectName(QStringLiteral("preferencesDialog"));
+    m_ui->units->addItem(tr("Millimetres (mm)"), QStringLiteral("mm"));
+    m_ui->units->addItem(tr("Inches (in)"), QStringLiteral("in"));
+    m_ui->units->addItem(tr("Pixels (px, 1/96 in)"), QStringLiteral("px"));
+    const QSettings settings;
+    m_ui->units->setCurrentIndex(std::max(0, m_ui->units->findData(settings.value(QStringLiteral("new/units"), QStringLiteral("mm")))));
+    connect(m_ui->buttons, &QDialogButtonBox::accepted, this, &PreferencesDialog::accept);
+    connect(m_ui->buttons, &QDialogButtonBox::rejected, this, &PreferencesDialog::reject);
+}
+
+PreferencesDialog::~PreferencesDialog() = default;
+
+void PreferencesDialog::accept()
+{
+    QSettings().setValue(QStringLiteral("new/units"), m_ui->units->currentData());
+    QDialog::accept();
+}
+
+}  // namespace curves::app
