@@ -56,7 +56,6 @@ public:
     [[nodiscard]] PropertiesPanel* propertiesPanel() const noexcept { return m_properties; }
     [[nodiscard]] PointsPanel* pointsPanel() const noexcept { return m_points; }
     [[nodiscard]] EquationsPanel* equationsPanel() const noexcept { return m_equations; }
-    [[nodiscard]] CurvesPanel* curvesPanel() const noexcept { return m_curves; }
     [[nodiscard]] Ui::MainWindow& ui() noexcept { return *m_ui; }
 
     // Save / Discard / Cancel when there are unsaved changes; true if it is fine to go on.

@@ -39,9 +39,7 @@ public:
     void setTool(Tool tool);
     [[nodiscard]] Tool tool() const noexcept { return m_tool; }
     void setNewCurveKind(engine::CurveKind kind) { m_newCurveKind = kind; }
-    [[nodiscard]] engine::CurveKind newCurveKind() const noexcept { return m_newCurveKind; }
     void setSnapToGrid(bool snap) { m_snap = snap; }
-    [[nodiscard]] bool snapToGrid() const noexcept { return m_snap; }
     void setGridStep(double step) { m_gridStep = step; }
     [[nodiscard]] double gridStep() const noexcept { return m_gridStep; }
     void setPixelSize(double sceneUnitsPerPixel);
@@ -52,7 +50,6 @@ public:
     void setCombScale(double scale);
     void setAutomaticCombScale();
     [[nodiscard]] double combScale() const noexcept { return m_combScale; }
-    [[nodiscard]] bool isCombScaleAutomatic() const noexcept { return m_combAutomatic; }
     void setViewExtent(double sceneUnits);  // the view's smaller side, in scene units
     static constexpr double combViewFraction = 0.15;
 

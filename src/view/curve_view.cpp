@@ -253,7 +253,7 @@ void CurveView::drawBackground(QPainter* painter, const QRectF& rect)
     if (!m_showGrid)
         return;
     const double minor = gridStep();
-    const double major = minor * 5.0 * (std::fmod(std::log10(minor) + 12.0, 1.0) > 0.5 ? 2.0 : 2.0);
+    const double major = minor * 10.0;  // as the labels (drawForeground)
     auto lines = [&](double step, const QColor& color) {
         QPen pen(color, 1.0);
         pen.setCosmetic(true);

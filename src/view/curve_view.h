@@ -21,7 +21,6 @@ public:
 
     void setUnits(model::Units units);
     void setShowGrid(bool show);
-    [[nodiscard]] bool showGrid() const noexcept { return m_showGrid; }
 
     [[nodiscard]] double zoom() const;            // screen pixels per document unit
     [[nodiscard]] double actualSizeZoom() const;  // the zoom at which the drawing shows at true size

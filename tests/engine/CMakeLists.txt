@@ -1,5 +1,6 @@
 foreach(test
         tst_engine_is_qt_free
+        tst_layering
         tst_chapter_examples
         tst_kind_properties
         tst_validation

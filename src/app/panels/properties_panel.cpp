@@ -78,11 +78,6 @@ QDoubleSpinBox* PropertiesPanel::tensionSpin() const noexcept
     return m_ui->tensionSpin;
 }
 
-QComboBox* PropertiesPanel::kindBox() const noexcept
-{
-    return m_ui->kind;
-}
-
 QLabel* PropertiesPanel::diagnostics() const noexcept
 {
     return m_ui->diagnostics;

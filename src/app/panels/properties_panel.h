@@ -16,7 +16,6 @@
 #include <array>
 #include <memory>
 
-class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QSlider;
@@ -38,7 +37,6 @@ public:
 
     [[nodiscard]] QSlider* tensionSlider() const noexcept;
     [[nodiscard]] QDoubleSpinBox* tensionSpin() const noexcept;
-    [[nodiscard]] QComboBox* kindBox() const noexcept;
     [[nodiscard]] QLabel* diagnostics() const noexcept;
 
     // Curves with more segments than this are measured at most every readoutInterval ms while
