@@ -98,10 +98,11 @@ void CurveView::applyZoom(double pixelsPerUnit, const QPointF& keepScenePoint, c
     pixelsPerUnit = std::clamp(pixelsPerUnit, minZoom, maxZoom);
     setTransform(QTransform::fromScale(pixelsPerUnit, pixelsPerUnit));
     updateSceneRect();
-    // put keepScenePoint back under atViewport
-    const QPointF now = mapToScene(atViewport);
-    const QPointF centre = mapToScene(viewport()->rect().center());
-    centerOn(centre + (keepScenePoint - now));
+    // put keepScenePoint back under atViewport, to the nearest whole pixel (the view scrolls by
+    // pixels): measured with the exact transform, not through QPoint-rounding mappings
+    const QPointF off = viewportTransform().map(keepScenePoint) - QPointF(atViewport) - QPointF(0.5, 0.5);
+    horizontalScrollBar()->setValue(horizontalScrollBar()->value() + qRound(off.x()));
+    verticalScrollBar()->setValue(verticalScrollBar()->value() + qRound(off.y()));
     zoomChangedInternally();
 }
 

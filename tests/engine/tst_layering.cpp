@@ -64,7 +64,7 @@ private slots:
             "\\b(m_document|document|doc|m_doc|document\\(\\))\\s*(\\.|->)\\s*(insertCurve|takeCurve|moveCurve|setPoints|setTangents|"
             "insertPoints|removePoints|setSpec|setName|setStyle|setVisible|setLocked|setUnits|setTitle|setProperties)\\s*\\("));
         int checked = 0;
-        for (const QString module : {QStringLiteral("model"), QStringLiteral("view"), QStringLiteral("io"), QStringLiteral("app")})
+        for (const QString& module : {QStringLiteral("model"), QStringLiteral("view"), QStringLiteral("io"), QStringLiteral("app")})
             for (const Source& f : sourcesUnder(module)) {
                 if (f.path.contains(QStringLiteral("/src/model/commands/")) || f.path.endsWith(QStringLiteral("/src/model/document.cpp")))
                     continue;

@@ -1,2 +1,10 @@
-# The canvas: scene, items and view, painted offscreen and compared pixel by pixel.
-curves_add_test(tst_curve_view SOURCES tst_curve_view.cpp LIBS curves::view)
+# The canvas (mirrors src/view): the view painted offscreen and compared pixel by pixel, the curve
+# items' exact observation, the comb's sampling, the handles, and the scene's gestures.
+foreach(test
+        tst_curve_view
+        tst_curve_path_item
+        tst_curvature_comb
+        tst_handles_item
+        tst_curve_scene)
+    curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::view)
+endforeach()
