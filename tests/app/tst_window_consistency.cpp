@@ -271,14 +271,25 @@ private slots:
 
     void openingDocumentsLeavesTheLayoutAlone()
     {
+        // a 3-D curve shows three slope fields and three columns: the most a file asks for
+        QTemporaryDir dir;
+        const QString spatial = dir.filePath(QStringLiteral("spatial.curves"));
         open(QStringLiteral("closed-natural.curves"));
+        window->editor().setClosed(curve(0).id, false);
+        window->editor().setDimension(curve(0).id, 3);
+        window->editor().setEndCondition(curve(0).id, false, {engine::EndCondition::Type::Clamped, Vec3(1, 2, 3), 0});
+        QVERIFY(window->saveTo(spatial));
+        open(QStringLiteral("chapter-function-spline.curves"));  // one slope field, two columns
         QTest::qWait(50);
         auto* curvesDock = window->findChild<QDockWidget*>(QStringLiteral("curvesDock"));
         auto* pointsDock = window->findChild<QDockWidget*>(QStringLiteral("pointsDock"));
         const QSize left = curvesDock->size(), right = pointsDock->size(), canvas = window->canvas()->size();
-        for (const char* name : {"chapter-hermite.curves", "bspline-outline.curves", "chapter-function-spline.curves", "closed-natural.curves"}) {
-            open(QString::fromLatin1(name));
+        const int least = window->propertiesPanel()->minimumSizeHint().width();  // what would push the dock wider
+        for (const QString& name : {QStringLiteral("chapter-hermite.curves"), spatial, QStringLiteral("bspline-outline.curves"),
+                                    QStringLiteral("chapter-function-spline.curves"), spatial}) {
+            QVERIFY(window->openFile(name.startsWith(QLatin1Char('/')) ? name : curves::test::examplesDir + name));
             QTest::qWait(50);
+            QCOMPARE(window->propertiesPanel()->minimumSizeHint().width(), least);
             QCOMPARE(curvesDock->size(), left);
             QCOMPARE(pointsDock->size(), right);
             QCOMPARE(window->canvas()->size(), canvas);

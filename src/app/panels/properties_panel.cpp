@@ -35,6 +35,14 @@ PropertiesPanel::PropertiesPanel(model::Document& document, model::Editor& edito
         m_ui->kind->addItem(model::kindDisplayName(kind), int(kind));
     for (engine::Parameterization p : engine::allParameterizations)
         m_ui->knots->addItem(model::parameterizationDisplayName(p), int(p));
+    // a hidden slope field keeps its room: the panel is as wide for a function spline (one
+    // field) as for a 3-D curve (three), so the dock does not change with the document
+    for (bool atEnd : {false, true})
+        for (QDoubleSpinBox* box : slopeBoxes(atEnd)) {
+            QSizePolicy policy = box->sizePolicy();
+            policy.setRetainSizeWhenHidden(true);
+            box->setSizePolicy(policy);
+        }
     m_readoutTimer = new QTimer(this);
     m_readoutTimer->setSingleShot(true);
     m_readoutTimer->setInterval(readoutInterval);
