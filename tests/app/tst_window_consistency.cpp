@@ -45,28 +45,14 @@ private:
     const model::CurveData& curve(int row) const { return window->document().curveAt(row); }
     QUndoStack& stack() const { return window->document().undoStack(); }
 
-    void open(const QString& name)
-    {
-        QVERIFY(window->openFile(curves::test::examplesDir + name));
-        QTest::qWait(20);  // the fit after opening runs from the event loop
-    }
+    void open(const QString& name) { QVERIFY(curves::test::openExample(*window, name)); }
 
 private slots:
     void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
 
-    void init()
-    {
-        window = std::make_unique<app::MainWindow>();
-        window->resize(1300, 850);
-        window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window.get()));
-    }
+    void init() { QVERIFY(window = curves::test::shownWindow()); }
 
-    void cleanup()
-    {
-        stack().setClean();  // no prompt when the window goes
-        window.reset();
-    }
+    void cleanup() { curves::test::closeWindow(window); }
 
     void openingAnotherFileResetsTheSelectionAndThePointsTable()
     {

@@ -10,7 +10,10 @@
 #include <QApplication>
 #include <QMessageBox>
 #include <QMouseEvent>
+#include <QTest>
 #include <QTimer>
+
+#include <memory>
 
 namespace curves::test {
 
@@ -37,6 +40,31 @@ inline void drag(QWidget* viewport, const QPoint& from, const QPoint& to, int st
         send(viewport, QEvent::MouseMove, from + (to - from) * k / steps, Qt::NoButton, button);
     if (release)
         send(viewport, QEvent::MouseButtonRelease, to, button, Qt::NoButton);
+}
+
+// The main window as every window test starts: 1300 x 850, shown and exposed (null if not).
+inline std::unique_ptr<app::MainWindow> shownWindow()
+{
+    auto window = std::make_unique<app::MainWindow>();
+    window->resize(1300, 850);
+    window->show();
+    return QTest::qWaitForWindowExposed(window.get()) ? std::move(window) : nullptr;
+}
+
+// Opens a bundled example by file name and lets the fit after opening run from the event loop.
+inline bool openExample(app::MainWindow& window, const QString& name)
+{
+    const bool opened = window.openFile(examplesDir + name);
+    QTest::qWait(20);
+    return opened;
+}
+
+// Closes a test's window without the save prompt.
+inline void closeWindow(std::unique_ptr<app::MainWindow>& window)
+{
+    if (window)
+        window->document().undoStack().setClean();
+    window.reset();
 }
 
 // Answers the next modal message box with `button`, remembering its text.
