@@ -29,8 +29,8 @@ const std::vector<engine::Vec3>& PointDrag::starts() const noexcept
 
 void PointDrag::moveTo(std::vector<engine::Vec3> to)
 {
-    if (!m_command || !m_document.curve(m_command->curve()))
-        return;
+    if (!m_command || !m_document.curve(m_command->curve()) || to.size() != m_command->indices().size())
+        return;  // one position for each dragged point, or nothing moves
     m_command->setDestination(std::move(to));
     m_command->redo();
     m_moved = true;

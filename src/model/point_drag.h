@@ -23,7 +23,7 @@ public:
     [[nodiscard]] const std::vector<int>& indices() const noexcept;
     [[nodiscard]] const std::vector<engine::Vec3>& starts() const noexcept;
 
-    void moveTo(std::vector<engine::Vec3> to);
+    void moveTo(std::vector<engine::Vec3> to);  // one position per dragged point, in indices() order
     // True if an undo entry was pushed. The drag is over either way.
     bool commit();
     void cancel();

@@ -23,7 +23,8 @@ public:
     CurvePathItem(const model::Document& document, model::CurveId id);
 
     [[nodiscard]] model::CurveId curveId() const noexcept { return m_id; }
-    [[nodiscard]] int type() const override { return CurvePathItemType; }
+    enum { Type = CurvePathItemType };  // what qgraphicsitem_cast compares
+    [[nodiscard]] int type() const override { return Type; }
 
     void refresh();                                   // everything: points, kind, solvability
     void refreshSegments(int firstSegment, int count);  // those segments were re-solved

@@ -25,7 +25,8 @@ class HandlesItem final : public QGraphicsItem {
 public:
     HandlesItem(const model::Document& document, const model::Selection& selection);
 
-    [[nodiscard]] int type() const override { return HandlesItemType; }
+    enum { Type = HandlesItemType };  // what qgraphicsitem_cast compares
+    [[nodiscard]] int type() const override { return Type; }
     void setCurve(model::CurveId id);
     [[nodiscard]] model::CurveId curve() const noexcept { return m_curve; }
     void refresh();                            // the whole point list changed

@@ -64,7 +64,10 @@ private slots:
         doc.undoStack().undo();  // one step to redo
         const Vec3 start = point(2);
         auto drag = editor.beginPointDrag(id, {2, 3});
-        moveAlong(*drag, start, Vec3(40, 0, 0), 4);
+        drag->moveTo({Vec3(40, 0, 0)});  // one position for two points: refused
+        QCOMPARE(point(2), start);
+        for (int k = 1; k <= 4; ++k)
+            drag->moveTo({Vec3(10.0 * k, 0, 0), Vec3(10.0 * k, 5, 0)});
         QVERIFY(point(2) != start);
         drag->cancel();
         QCOMPARE(point(2), start);
