@@ -1,8 +1,8 @@
 #include "view/curve_scene.h"
 
 #include "engine/analysis.h"
-#include "view/curve_path_item.h"
 #include "model/point_drag.h"
+#include "view/curve_path_item.h"
 #include "view/scene_coordinates.h"
 
 #include <QGraphicsRectItem>
@@ -66,8 +66,11 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
         using model::CurveChange;
         // geometry arrives through geometryChanged; a name or a lock changes nothing drawn
         if (CurvePathItem* item = itemOf(id)) {
-            if (changes & CurveChange::Visibility)
+            if (changes & CurveChange::Visibility) {
                 item->setVisible(m_document.curve(id)->visible);
+                if (m_showComb)
+                    fitCombScale(false);  // the automatic scale follows the visible curves
+            }
             if (changes & CurveChange::Style)
                 item->refreshStyle();
         }
