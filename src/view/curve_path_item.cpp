@@ -315,21 +315,24 @@ void CurvePathItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* opt
             if (exposed.intersects(inflated(p.bounds, reach)))
                 painter->drawPath(p.path);
     };
-    // Thin lines are solid and stroked as outlines (a pen `pixels` wide in scene units, not a
-    // cosmetic pen): Qt's cosmetic stroker and its dashes start their pattern and their
-    // antialiasing where a partial repaint clips a line, so they would not match across repaints
-    // (tests/view compares partial with full repaints pixel by pixel).
-    auto thin = [pixel](const QColor& color, double pixels) { return QPen(color, pixels * pixel); };
+    // Thin lines are solid one-pixel cosmetic lines, the fastest Qt draws (a wider or a
+    // non-cosmetic pen goes through Qt's general stroker, forty times slower on a dense polyline).
+    // No dashes: Qt restarts a dash pattern where a partial repaint clips the line.
+    auto thin = [](const QColor& color) {
+        QPen pen(color, 1.0);
+        pen.setCosmetic(true);
+        return pen;
+    };
     if (!m_solved) {
-        drawPolygon(thin(QColor(0xd6, 0x27, 0x28, 160), 1.5));
+        drawPolygon(thin(QColor(0xd6, 0x27, 0x28, 200)));
         return;
     }
     if (m_showPolygon)
-        drawPolygon(thin(QColor(150, 150, 160), 1.0));
+        drawPolygon(thin(QColor(150, 150, 160)));
     if (m_showComb) {
         QColor comb = data->style.color;
         comb.setAlpha(110);
-        painter->setPen(thin(comb, 1.0));
+        painter->setPen(thin(comb));
         for (const Chunk& c : m_chunks)
             if (exposed.intersects(inflated(c.combPath.controlPointRect(), reach)))
                 painter->drawPath(c.combPath);
@@ -344,9 +347,8 @@ void CurvePathItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* opt
     }
     pen.setCapStyle(Qt::RoundCap);
     pen.setJoinStyle(Qt::RoundJoin);
-    // where segments are smaller than pixels the curve is drawn a pixel and a half wide, joins
-    // bevelled: they are invisible at this size, and costly
-    QPen detailPen(data->style.color, pen.isCosmetic() ? std::max(pen.widthF(), 1.5) : pen.widthF());
+    // where segments are smaller than pixels the curve is drawn one pixel wide: Qt's fastest stroke
+    QPen detailPen(data->style.color, pen.isCosmetic() ? 1.0 : pen.widthF());
     detailPen.setCosmetic(pen.isCosmetic());
     detailPen.setJoinStyle(Qt::BevelJoin);
     detailPen.setCapStyle(Qt::FlatCap);

@@ -194,10 +194,12 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
         if (exposed.contains(toScene(points[i])))
             visible.push_back(int(i));
     painter->setRenderHint(QPainter::Antialiasing);
-    // pens of a width in pixels, stroked as outlines rather than cosmetic: Qt's cosmetic stroker
-    // antialiases from where a partial repaint clips a line, so its pixels differ between repaints
-    auto pen = [pixel](const QColor& color, double widthPixels) {
-        return QPen(color, widthPixels * pixel, Qt::SolidLine, Qt::RoundCap);
+    // every pen here is cosmetic (its width in pixels): handles have a screen size, and cosmetic
+    // strokes are many times cheaper to draw
+    auto pen = [](const QColor& color, double widthPixels) {
+        QPen p(color, widthPixels, Qt::SolidLine, Qt::RoundCap);
+        p.setCosmetic(true);
+        return p;
     };
 
     // handle lines: Bézier controls to their anchors, Hermite knobs to their points
