@@ -5,6 +5,7 @@
 #include "engine/piecewise_curve.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <span>
@@ -50,6 +51,9 @@ struct Box {
 [[nodiscard]] Box boundingBox(const PiecewiseCurve& curve);
 [[nodiscard]] Box boundingBox(std::span<const CubicBezier> pieces);
 [[nodiscard]] Box boundingBox(std::span<const Vec3> points);
+// The box of the pieces' control points: it holds the curve (convex hull property), is at most
+// a little larger than the tight box, and costs no root finding (the canvas's repaint bounds).
+[[nodiscard]] Box controlBox(std::span<const CubicBezier> pieces);
 
 struct CurvePosition {
     int segment = 0;
@@ -75,26 +79,39 @@ void flattenPiece(const CubicBezier& z, double tolerance, Visit&& visit, int dep
 
 // --- implementation ---
 
-[[nodiscard]] inline double distanceToChord(const Vec3& p, const Vec3& a, const Vec3& b)
+[[nodiscard]] inline double squaredDistanceToChord(const Vec3& p, const Vec3& a, const Vec3& b)
 {
     const Vec3 chord = b - a;
     const double length2 = chord.squaredNorm();
     if (length2 == 0.0)
-        return (p - a).norm();
+        return (p - a).squaredNorm();
     const double s = std::clamp((p - a).dot(chord) / length2, 0.0, 1.0);
-    return (p - (a + s * chord)).norm();
+    return (p - (a + s * chord)).squaredNorm();
 }
 
-template <typename Visit>
-void flattenPiece(const CubicBezier& z, double tolerance, Visit&& visit, int depth)
+[[nodiscard]] inline double distanceToChord(const Vec3& p, const Vec3& a, const Vec3& b)
 {
-    if (depth >= 16 || (distanceToChord(z.c1, z.p0, z.p3) <= tolerance && distanceToChord(z.c2, z.p0, z.p3) <= tolerance)) {
+    return std::sqrt(squaredDistanceToChord(p, a, b));
+}
+
+namespace detail {
+template <typename Visit>
+void flattenPieceSquared(const CubicBezier& z, double tolerance2, Visit& visit, int depth)
+{
+    if (depth >= 16 || (squaredDistanceToChord(z.c1, z.p0, z.p3) <= tolerance2 && squaredDistanceToChord(z.c2, z.p0, z.p3) <= tolerance2)) {
         visit(z.p3);
         return;
     }
     const auto [left, right] = z.split(0.5);
-    flattenPiece(left, tolerance, visit, depth + 1);
-    flattenPiece(right, tolerance, visit, depth + 1);
+    flattenPieceSquared(left, tolerance2, visit, depth + 1);
+    flattenPieceSquared(right, tolerance2, visit, depth + 1);
+}
+}  // namespace detail
+
+template <typename Visit>
+void flattenPiece(const CubicBezier& z, double tolerance, Visit&& visit, int depth)
+{
+    detail::flattenPieceSquared(z, tolerance * tolerance, visit, depth);  // squared: no square roots
 }
 
 }  // namespace curves::engine

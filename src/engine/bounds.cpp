@@ -48,6 +48,15 @@ Box boundingBox(std::span<const Vec3> points)
     return box;
 }
 
+Box controlBox(std::span<const CubicBezier> pieces)
+{
+    Box box;
+    for (const CubicBezier& z : pieces)
+        for (const Vec3* p : {&z.p0, &z.c1, &z.c2, &z.p3})
+            box.include(*p);
+    return box;
+}
+
 Box boundingBox(std::span<const CubicBezier> pieces)
 {
     Box box;

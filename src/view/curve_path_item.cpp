@@ -120,7 +120,7 @@ void CurvePathItem::buildChunk(std::size_t chunk)
     k.segments = last - first;
     const std::span<const engine::CubicBezier> all(c.bezier());
     const std::span<const engine::CubicBezier> first0 = c.segmentPieces(first), last1 = c.segmentPieces(last - 1);
-    k.bounds = sceneRect(engine::boundingBox(all.subspan(std::size_t(first0.data() - all.data()),
+    k.bounds = sceneRect(engine::controlBox(all.subspan(std::size_t(first0.data() - all.data()),
                                                          std::size_t(last1.data() + last1.size() - first0.data()))));
     updateDetail(k, first);
     if (k.detail.isEmpty())

@@ -51,7 +51,7 @@ public:
 private:
     struct Chunk {
         QPainterPath path;  // built only when the chunk is drawn as a path
-        QRectF bounds;      // of the curve (tight)
+        QRectF bounds;      // of the control points: holds the curve
         int segments = 0;
         QPolygonF detail;  // the flattening drawn at this zoom, or empty to draw the path
         CombRun comb;

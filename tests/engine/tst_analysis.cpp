@@ -122,6 +122,9 @@ private slots:
         QCOMPARE(b.min, Vec3(-3, -2, 0));
         QCOMPARE(b.max, Vec3(1, 4, 5));
         QVERIFY(boundingBox(PiecewiseCurve()).isEmpty());
+        // the control points' box holds the tight one
+        const Box hull = controlBox(all);
+        QVERIFY((hull.min.array() <= whole.min.array()).all() && (hull.max.array() >= whole.max.array()).all());
     }
 
     void flatteningOnePieceStaysWithinTheTolerance()
