@@ -11,24 +11,47 @@ namespace {
 
 using engine::Vec3;
 
+// A JSON string: UTF-8, with quotes, backslashes and control characters escaped. Characters
+// outside the Basic Multilingual Plane (surrogate pairs in UTF-16, emoji among them) are encoded
+// whole; a lone surrogate, which UTF-8 cannot carry, is written as its \u escape, so that
+// load -> save -> load gives back every string exactly.
 QByteArray quoted(const QString& s)
 {
     QByteArray out = "\"";
-    for (const QChar c : s) {
+    QString plain;  // characters written as they are, encoded together
+    auto flush = [&] {
+        out += plain.toUtf8();
+        plain.clear();
+    };
+    auto escape = [&](char16_t u) {
+        flush();
+        out += "\\u" + QByteArray::number(u, 16).rightJustified(4, '0');
+    };
+    for (qsizetype i = 0; i < s.size(); ++i) {
+        const QChar c = s[i];
         const char16_t u = c.unicode();
-        if (u == '"' || u == '\\') {
+        if (c.isHighSurrogate() && i + 1 < s.size() && s[i + 1].isLowSurrogate()) {
+            plain += c;
+            plain += s[++i];
+        } else if (c.isSurrogate()) {
+            escape(u);
+        } else if (u == '"' || u == '\\') {
+            flush();
             out += '\\';
             out += char(u);
         } else if (u == '\n') {
+            flush();
             out += "\\n";
         } else if (u == '\t') {
+            flush();
             out += "\\t";
         } else if (u < 0x20) {
-            out += "\\u" + QByteArray::number(u, 16).rightJustified(4, '0');
+            escape(u);
         } else {
-            out += QString(c).toUtf8();
+            plain += c;
         }
     }
+    flush();
     return out + '"';
 }
 

@@ -32,11 +32,13 @@ model::Project randomProject(std::mt19937_64& rng, int dimension)
     model::Project p;
     p.title = QStringLiteral("Random \"project\" ✓\nsecond line");
     p.units = model::Units(rng() % 3);
+    // in any script, emoji (outside the Basic Multilingual Plane) and a lone surrogate included
     const QString names[] = {QStringLiteral("Plain"), QStringLiteral("With \"quotes\" and \\ back\\slash"),
-                             QStringLiteral("Ünïcödé → ∂x/∂u"), QStringLiteral("tab\there"), QStringLiteral("")};
-    for (int i = 0; i < 12; ++i) {
+                             QStringLiteral("Ünïcödé → ∂x/∂u"), QStringLiteral("tab\there"), QStringLiteral(""),
+                             QStringLiteral("leaf 🍃 葉 ورقة 𝒞"), QString(QChar(0xd83c)) + QStringLiteral(" lone")};
+    for (int i = 0; i < 14; ++i) {
         model::CurveData c;
-        c.name = names[i % 5];
+        c.name = names[i % 7];
         c.spec.kind = engine::allCurveKinds[i % 8];
         c.spec.dimension = engine::isGraphKind(c.spec.kind) ? 2 : dimension;
         const int dim = c.spec.dimension;
@@ -107,6 +109,19 @@ private slots:
             QVERIFY(std::get<io::LoadedProject>(loaded).project == p);
             QVERIFY(std::get<io::LoadedProject>(loaded).warnings.isEmpty());
         }
+    }
+
+    void namesOutsideTheBasicPlaneSurviveASave()
+    {
+        model::Project p;
+        model::CurveData c;
+        c.name = QStringLiteral("leaf 🍃");
+        c.spec.points = {Vec3(0, 0, 0), Vec3(1, 1, 0)};
+        p.curves.push_back(c);
+        const QByteArray json = io::writeProject(p);
+        QVERIFY(json.contains(QStringLiteral("leaf 🍃").toUtf8()));  // UTF-8, not "leaf ??"
+        const auto back = io::readProject(json, QStringLiteral("emoji"));
+        QCOMPARE(std::get<io::LoadedProject>(back).project.curves.front().name, c.name);
     }
 
     void bundledExamplesLoadWithoutWarningsAndSolve()
