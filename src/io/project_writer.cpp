@@ -55,6 +55,18 @@ QByteArray quoted(const QString& s)
     return out + '"';
 }
 
+// "#1f77b4", or "#123456789abc" for a colour read with more than 8 bits a channel (QColor keeps
+// 16): written as precisely as it was read, so a save never changes a colour.
+QByteArray colorText(const QColor& color)
+{
+    const QRgba64 v = color.rgba64();
+    const bool eightBits = v.red() == v.red8() * 257 && v.green() == v.green8() * 257 && v.blue() == v.blue8() * 257;
+    if (eightBits)
+        return color.name(QColor::HexRgb).toLatin1();
+    auto hex4 = [](quint16 c) { return QByteArray::number(c, 16).rightJustified(4, '0'); };
+    return '#' + hex4(v.red()) + hex4(v.green()) + hex4(v.blue());
+}
+
 QByteArray vector(const Vec3& v, int dimension)
 {
     QByteArray out = "[" + formatNumber(v.x()) + ", " + formatNumber(v.y());
@@ -105,7 +117,7 @@ QByteArray curve(const model::CurveData& c)
     out += line("points", vectorList(s.points, s.dimension, in));
     if (!s.tangents.empty())
         out += line("tangents", vectorList(s.tangents, s.dimension, in));
-    out += line("style", "{\"color\": " + quoted(c.style.color.name(QColor::HexRgb)) + ", \"width\": " +
+    out += line("style", "{\"color\": " + ('"' + colorText(c.style.color) + '"') + ", \"width\": " +
                              formatNumber(c.style.width) + "}");
     out += line("visible", c.visible ? "true" : "false");
     out += in + "\"locked\": " + (c.locked ? "true" : "false") + "\n";

@@ -124,6 +124,28 @@ private slots:
         QCOMPARE(std::get<io::LoadedProject>(back).project.curves.front().name, c.name);
     }
 
+    void everyColourTheReaderAcceptsSurvivesASave()
+    {
+        for (const char* text : {"#123", "#1f77b4", "#FF1f77b4", "#123456789", "#123456789abc", "#ffff00000001", "steelblue"}) {
+            const QByteArray json = QByteArrayLiteral("{\"format\": \"curve-designer\", \"version\": 1, \"curves\": [{\"kind\": \"natural\", "
+                                                      "\"points\": [[0, 0], [1, 1]], \"style\": {\"color\": \"") + text + "\"}}]}";
+            const auto first = io::readProject(json, QString::fromLatin1(text));
+            QVERIFY2(std::holds_alternative<io::LoadedProject>(first), text);
+            const model::Project read = std::get<io::LoadedProject>(first).project;
+            const QByteArray saved = io::writeProject(read);
+            const auto again = io::readProject(saved, QString::fromLatin1(text));
+            QVERIFY2(std::get<io::LoadedProject>(again).project == read, text);
+            QCOMPARE(std::get<io::LoadedProject>(again).project.curves.front().style.color.rgba64(), read.curves.front().style.color.rgba64());
+        }
+        const QColor deep = QColor::fromString(QStringLiteral("#123456789abc"));
+        model::Project p;
+        model::CurveData c;
+        c.spec.points = {Vec3(0, 0, 0), Vec3(1, 1, 0)};
+        c.style.color = deep;
+        p.curves.push_back(c);
+        QVERIFY(io::writeProject(p).contains("\"#123456789abc\""));  // kept as read, not rounded to 8 bits
+    }
+
     void bundledExamplesLoadWithoutWarningsAndSolve()
     {
         const QDir examples(QStringLiteral(CURVES_SOURCE_DIR "/resources/examples"));
