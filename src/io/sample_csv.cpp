@@ -4,7 +4,22 @@
 #include "io/project_reader.h"
 #include "io/project_writer.h"
 
+#include <QCoreApplication>
+#include <QFileDevice>
+
 namespace curves::io {
+
+namespace {
+
+// Says why the samples could not be written, and what to do.
+Error writeError(const QIODevice& out)
+{
+    return {QCoreApplication::translate("SampleCsv", "standard output"), QString(),
+            QCoreApplication::translate("SampleCsv", "the samples could not all be written (%1): free some space or write them elsewhere")
+                .arg(out.errorString())};
+}
+
+}  // namespace
 
 std::optional<Error> writeSamples(const model::Project& project, int perSegment, QIODevice& out, const QString& source)
 {
@@ -15,7 +30,12 @@ std::optional<Error> writeSamples(const model::Project& project, int perSegment,
         threeD = threeD || c.spec.dimension == 3;
     QByteArray buffer = threeD ? "curve,segment,t,x,y,z\n" : "curve,segment,t,x,y\n";
     constexpr qsizetype chunk = 1 << 20;
-    for (std::size_t i = 0; i < project.curves.size(); ++i) {
+    bool written = true;  // every write checked: a full disk must not pass for a short CSV
+    auto put = [&] {
+        written = written && out.write(buffer) == buffer.size();
+        buffer.clear();
+    };
+    for (std::size_t i = 0; i < project.curves.size() && written; ++i) {
         const engine::BuildResult built = engine::PiecewiseCurve::build(project.curves[i].spec);
         const auto& curve = std::get<engine::PiecewiseCurve>(built);
         const QByteArray prefix = QByteArray::number(qulonglong(i)) + ',';
@@ -25,13 +45,15 @@ std::optional<Error> writeSamples(const model::Project& project, int perSegment,
             if (threeD)
                 buffer += ',' + formatNumber(p.z());
             buffer += '\n';
-            if (buffer.size() >= chunk) {
-                out.write(buffer);
-                buffer.clear();
-            }
+            if (buffer.size() >= chunk && written)
+                put();
         });
     }
-    out.write(buffer);
+    put();
+    if (auto* file = qobject_cast<QFileDevice*>(&out))
+        written = file->flush() && written;
+    if (!written)
+        return writeError(out);
     return std::nullopt;
 }
 

@@ -122,6 +122,20 @@ private slots:
         QCOMPARE(r.out, QByteArray("curve,segment,t,x,y\n0,0,0,-1,2\n0,0,1,0,0\n0,1,0,0,0\n0,1,1,1,-2\n0,2,0,1,-2\n0,2,1,2,0\n"));
     }
 
+    void aFullDiskIsAnErrorNotAShortFile()
+    {
+        for (const char* samples : {"2", "5000"}) {  // a short CSV, and one of several megabytes
+            QProcess p;
+            p.setStandardOutputFile(QStringLiteral("/dev/full"));
+            p.start(QStringLiteral(CURVEDESIGNER_EXE), {QStringLiteral("--sample"), QString::fromLatin1(samples),
+                                                       QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/bspline-outline.curves")});
+            QVERIFY(p.waitForFinished(60000));
+            QCOMPARE(p.exitCode(), 2);
+            const QString err = QString::fromUtf8(p.readAllStandardError());
+            QVERIFY2(err.startsWith(QStringLiteral("curvedesigner: standard output: the samples could not all be written (")), qPrintable(err));
+        }
+    }
+
     void exportWritesAnSvgOfTheVisibleCurves()
     {
         const QString out = dir.filePath(QStringLiteral("leaf.svg"));
