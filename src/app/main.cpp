@@ -9,6 +9,8 @@
 #include <QFileInfo>
 #include <QIcon>
 
+#include <csignal>
+
 namespace {
 
 // Headless runs own their stderr: one message for the user, not Qt's notes about the platform.
@@ -22,6 +24,9 @@ void quietMessages(QtMsgType type, const QMessageLogContext&, const QString& mes
 
 int main(int argc, char* argv[])
 {
+    // A write past the file-size limit (ulimit -f) would kill the process with SIGXFSZ, losing
+    // the unsaved drawing; ignored, the write fails and is reported like a full disk.
+    std::signal(SIGXFSZ, SIG_IGN);
     QCoreApplication::setApplicationName(QStringLiteral("curvedesigner"));
     QCoreApplication::setApplicationVersion(QStringLiteral(CURVES_VERSION));
     QCoreApplication::setOrganizationName(QStringLiteral("Curve Designer"));

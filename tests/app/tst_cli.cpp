@@ -136,6 +136,23 @@ private slots:
         }
     }
 
+    void aFileSizeLimitIsAnErrorNotACrash()
+    {
+        // ulimit -f 1: writes past 1 KiB fail (SIGXFSZ would kill a process that does not ignore it)
+        QTemporaryDir scratch;
+        const QString target = scratch.filePath(QStringLiteral("big.svg"));
+        QProcess p;
+        p.start(QStringLiteral("bash"), {QStringLiteral("-c"), QStringLiteral("ulimit -f 1; exec \"$0\" \"$@\""), QStringLiteral(CURVEDESIGNER_EXE),
+                                        QStringLiteral("--export"), target,
+                                        QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/cardinal-tension.curves")});
+        QVERIFY(p.waitForFinished(60000));
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(p.exitCode(), 2);
+        const QString err = QString::fromUtf8(p.readAllStandardError());
+        QVERIFY2(err.contains(QStringLiteral("big.svg")), qPrintable(err));
+        QVERIFY(!QFile::exists(target));  // no torn file left behind
+    }
+
     void exportWritesAnSvgOfTheVisibleCurves()
     {
         const QString out = dir.filePath(QStringLiteral("leaf.svg"));
