@@ -133,7 +133,7 @@ int exportDrawing(const QString& target, const QString& path, const io::ExportOp
     const auto project = loadForCli(path, err);
     if (!project)
         return InvalidInput;
-    if (auto e = io::exportDrawing(project->project, target, options)) {
+    if (auto e = io::exportDrawing(project->project, target, options, path)) {
         say(err, e->text());
         return InvalidInput;
     }

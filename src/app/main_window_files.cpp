@@ -182,7 +182,7 @@ void MainWindow::exportDialog()
     ExportDialog dialog(m_document, m_selection->currentCurve(), base, this);
     if (dialog.exec() != QDialog::Accepted)
         return;
-    if (auto e = io::exportDrawing(m_document.project(), dialog.path(), dialog.options()))
+    if (auto e = io::exportDrawing(m_document.project(), dialog.path(), dialog.options(), m_path))
         QMessageBox::warning(this, tr("Cannot export"), e->text());
     else
         statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(dialog.path()).fileName()), 4000);

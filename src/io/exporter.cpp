@@ -6,7 +6,10 @@
 #include "io/svg_writer.h"
 
 #include <QCoreApplication>
+#include <QFile>
 #include <QFileInfo>
+
+#include <sys/stat.h>
 
 namespace curves::io {
 
@@ -47,8 +50,19 @@ std::variant<QByteArray, Error> exportBytes(const Drawing& drawing, ExportFormat
     return Error{target, QString(), QStringLiteral("unknown format")};
 }
 
-std::optional<Error> exportDrawing(const model::Project& project, const QString& target, const ExportOptions& options)
+bool isSameFile(const QString& a, const QString& b)
 {
+    struct stat sa {}, sb {};
+    return !a.isEmpty() && !b.isEmpty() && ::stat(QFile::encodeName(a).constData(), &sa) == 0 &&
+           ::stat(QFile::encodeName(b).constData(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
+std::optional<Error> exportDrawing(const model::Project& project, const QString& target, const ExportOptions& options,
+                                   const QString& source)
+{
+    if (isSameFile(target, source))
+        return Error{target, QString(),
+                     QCoreApplication::translate("Exporter", "is the project being exported; choose another name for the export")};
     const auto format = exportFormatFor(target);
     if (!format)
         return Error{target, QString(),

@@ -21,7 +21,13 @@ enum class ExportFormat { Svg, Pdf, Png, Dxf };
 [[nodiscard]] std::variant<QByteArray, Error> exportBytes(const Drawing& drawing, ExportFormat format,
                                                           const ExportOptions& options, const QString& target);
 
+// Writes the export. `source`, the project's own file if it has one, is never overwritten: an
+// export to it (say a project that happens to be named .svg) is refused.
 [[nodiscard]] std::optional<Error> exportDrawing(const model::Project& project, const QString& target,
-                                                 const ExportOptions& options);
+                                                 const ExportOptions& options, const QString& source = {});
+
+// True if both paths name one existing file (the same device and inode: links and other
+// spellings of a path included).
+[[nodiscard]] bool isSameFile(const QString& a, const QString& b);
 
 }  // namespace curves::io

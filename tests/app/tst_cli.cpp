@@ -153,6 +153,27 @@ private slots:
         QVERIFY(!QFile::exists(target));  // no torn file left behind
     }
 
+    void anExportNeverOverwritesItsProject()
+    {
+        QTemporaryDir scratch;
+        const QString project = scratch.filePath(QStringLiteral("drawing.svg"));  // a project named .svg
+        QVERIFY(QFile::copy(QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/chapter-cubic.curves"), project));
+        QFile original(project);
+        QVERIFY(original.open(QIODevice::ReadOnly));
+        const QByteArray before = original.readAll();
+        original.close();
+        const QString link = scratch.filePath(QStringLiteral("link.svg"));
+        QVERIFY(QFile::link(project, link));
+        for (const QString& target : {project, link, scratch.filePath(QStringLiteral("./drawing.svg"))}) {
+            const Run r = run({QStringLiteral("--export"), target, project});
+            QCOMPARE(r.exitCode, 2);
+            QVERIFY2(QString::fromUtf8(r.err).contains(QStringLiteral("is the project being exported")), r.err.constData());
+            QVERIFY(original.open(QIODevice::ReadOnly));
+            QCOMPARE(original.readAll(), before);
+            original.close();
+        }
+    }
+
     void exportWritesAnSvgOfTheVisibleCurves()
     {
         const QString out = dir.filePath(QStringLiteral("leaf.svg"));
