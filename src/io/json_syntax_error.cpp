@@ -1,6 +1,9 @@
 #include "io/json_syntax_error.h"
 
 #include <QCoreApplication>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSet>
 #include <QStringList>
 
 #include <vector>
@@ -20,74 +23,22 @@ struct Frame {
     QString key;             // object: the name of the member being read
     int items = 0;           // array: the index of the item being read
     bool afterValue = false;  // a value was just read: a separator or the closing bracket comes next
+    QSet<QString> names;     // object, when looking for duplicates: the names read so far
 };
 
-// The containers open at `end` and where the last value before it ended, by scanning the text
-// with the grammar's structure only (strings, brackets, separators); the text before a syntax
-// error is well formed, so this is exact there.
-struct Scan {
-    std::vector<Frame> stack;
-    qsizetype lastValueEnd = -1;
-    QString lastKey;  // the last member name read (for "expected ':' after the name ...")
-};
-
-Scan scan(const QByteArray& json, qsizetype end)
+bool isDelimiter(char c)
 {
-    Scan s;
-    auto valueRead = [&s](qsizetype at) {
-        s.lastValueEnd = at;
-        if (!s.stack.empty())
-            s.stack.back().afterValue = true;
-    };
-    for (qsizetype i = 0; i < end && i < json.size(); ++i) {
-        const char c = json[i];
-        const bool startsValue = !QByteArray(",:]} \t\r\n").contains(c);
-        if (startsValue && !s.stack.empty() && s.stack.back().afterValue)
-            break;  // a value where a separator belongs: the error is here
-        if (c == '"') {
-            qsizetype j = i + 1;
-            QByteArray text;
-            for (; j < json.size() && json[j] != '"'; ++j) {
-                if (json[j] == '\\')
-                    ++j;
-                else
-                    text += json[j];
-            }
-            const bool isKey = !s.stack.empty() && s.stack.back().object && !s.stack.back().afterValue &&
-                               s.stack.back().key.isNull();
-            if (isKey) {
-                s.stack.back().key = text.isEmpty() ? QStringLiteral("") : QString::fromUtf8(text);  // never null: read
-                s.lastKey = s.stack.back().key;
-            } else {
-                valueRead(j + 1);
-            }
-            i = j;
-        } else if (c == '{' || c == '[') {
-            s.stack.push_back({c == '{', QString(), 0, false});
-        } else if (c == '}' || c == ']') {
-            if (!s.stack.empty())
-                s.stack.pop_back();
-            valueRead(i + 1);
-        } else if (c == ',') {
-            if (!s.stack.empty()) {
-                Frame& f = s.stack.back();
-                f.afterValue = false;
-                if (f.object)
-                    f.key = QString();  // a name comes next
-                else
-                    ++f.items;
-            }
-        } else if (c == ':' || c == ' ' || c == '\t' || c == '\n' || c == '\r') {
-            continue;
-        } else {  // a number or a literal
-            qsizetype j = i;
-            while (j < json.size() && !QByteArray(",]} \t\r\n").contains(json[j]))
-                ++j;
-            valueRead(j);
-            i = j - 1;
-        }
-    }
-    return s;
+    return c == ',' || c == ':' || c == ']' || c == '}' || c == ' ' || c == '\t' || c == '\r' || c == '\n';
+}
+
+// The text of a JSON string whose quotes are at `open` and `close`, escapes decoded.
+QString stringAt(const QByteArray& json, qsizetype open, qsizetype close)
+{
+    const QByteArray raw = json.mid(open, close - open + 1);
+    if (!raw.contains('\\'))
+        return QString::fromUtf8(raw.mid(1, raw.size() - 2));
+    const QJsonDocument decoded = QJsonDocument::fromJson("[" + raw + "]");
+    return decoded.array().at(0).toString();
 }
 
 // "curves[0].points[1]": the path to the value being read in the innermost container (or, with
@@ -109,6 +60,83 @@ QString pathOf(const std::vector<Frame>& stack, bool container = false)
     return path;
 }
 
+// The containers open at `end` and where the last value before it ended, by scanning the text
+// with the grammar's structure only (strings, brackets, separators); the text before a syntax
+// error is well formed, so this is exact there.
+struct Scan {
+    std::vector<Frame> stack;
+    qsizetype lastValueEnd = -1;
+    QString lastKey;  // the last member name read (for "expected ':' after the name ...")
+    qsizetype duplicateAt = -1;  // with findDuplicates: where a name was read a second time
+    QString duplicatePath;
+};
+
+Scan scan(const QByteArray& json, qsizetype end, bool findDuplicates = false)
+{
+    Scan s;
+    auto valueRead = [&s](qsizetype at) {
+        s.lastValueEnd = at;
+        if (!s.stack.empty())
+            s.stack.back().afterValue = true;
+    };
+    for (qsizetype i = 0; i < end && i < json.size(); ++i) {
+        const char c = json[i];
+        const bool startsValue = !isDelimiter(c);
+        if (startsValue && !s.stack.empty() && s.stack.back().afterValue)
+            break;  // a value where a separator belongs: the error is here
+        if (c == '"') {
+            qsizetype j = i + 1;
+            while (j < json.size() && json[j] != '"')
+                j += json[j] == '\\' ? 2 : 1;
+            const bool isKey = !s.stack.empty() && s.stack.back().object && !s.stack.back().afterValue &&
+                               s.stack.back().key.isNull();
+            if (isKey) {
+                Frame& f = s.stack.back();
+                const QString name = stringAt(json, i, j);
+                f.key = name.isNull() ? QStringLiteral("") : name;  // never null once read
+                s.lastKey = f.key;
+                if (findDuplicates) {
+                    if (f.names.contains(f.key)) {
+                        s.duplicateAt = i;
+                        s.duplicatePath = pathOf(s.stack);
+                        return s;
+                    }
+                    f.names.insert(f.key);
+                }
+            } else {
+                valueRead(j + 1);
+            }
+            i = j;
+        } else if (c == '{' || c == '[') {
+            Frame opened;
+            opened.object = c == '{';
+            s.stack.push_back(std::move(opened));
+        } else if (c == '}' || c == ']') {
+            if (!s.stack.empty())
+                s.stack.pop_back();
+            valueRead(i + 1);
+        } else if (c == ',') {
+            if (!s.stack.empty()) {
+                Frame& f = s.stack.back();
+                f.afterValue = false;
+                if (f.object)
+                    f.key = QString();  // a name comes next
+                else
+                    ++f.items;
+            }
+        } else if (c == ':' || c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+            continue;
+        } else {  // a number or a literal
+            qsizetype j = i;
+            while (j < json.size() && !isDelimiter(json[j]))
+                ++j;
+            valueRead(j);
+            i = j - 1;
+        }
+    }
+    return s;
+}
+
 QString lineAndColumn(const QByteArray& json, qsizetype offset)
 {
     const QByteArray before = json.left(offset);
@@ -118,6 +146,16 @@ QString lineAndColumn(const QByteArray& json, qsizetype offset)
 }
 
 }  // namespace
+
+std::optional<Error> jsonDuplicateName(const QByteArray& json, const QString& source)
+{
+    const Scan s = scan(json, json.size(), true);
+    if (s.duplicateAt < 0)
+        return std::nullopt;
+    return Error{source, s.duplicatePath,
+                 tr("given twice in one object (the second time at %1); each name may appear only once")
+                     .arg(lineAndColumn(json, s.duplicateAt))};
+}
 
 Error jsonSyntaxError(const QByteArray& json, const QJsonParseError& error, const QString& source)
 {

@@ -1,6 +1,6 @@
 #pragma once
-// A JSON syntax error said as a person would: where in the document it is (the JSON path of the
-// value before it) and what was expected there, e.g. `line 5, column 62: expected ',' or '}'
+// JSON errors said as a person would. A syntax error: where in the document it is (the JSON path
+// of the value before it) and what was expected there, e.g. `line 5, column 62: expected ',' or '}'
 // after the value of "points" (curves[0].points)` for a missing comma, where Qt's parser says
 // only "unterminated object". Errors it cannot place better keep Qt's wording.
 
@@ -9,8 +9,14 @@
 #include <QByteArray>
 #include <QJsonParseError>
 
+#include <optional>
+
 namespace curves::io {
 
 [[nodiscard]] Error jsonSyntaxError(const QByteArray& json, const QJsonParseError& error, const QString& source);
+
+// For well-formed JSON: the first name given twice in one object (Qt's parser keeps the last
+// silently), as an error at its JSON path ("version: given twice in one object ...").
+[[nodiscard]] std::optional<Error> jsonDuplicateName(const QByteArray& json, const QString& source);
 
 }  // namespace curves::io

@@ -315,6 +315,8 @@ std::variant<LoadedProject, Error> readProject(const QByteArray& json, const QSt
     const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
     if (parseError.error != QJsonParseError::NoError)
         return jsonSyntaxError(json, parseError, source);
+    if (auto duplicate = jsonDuplicateName(json, source))
+        return *duplicate;
     if (!doc.isObject())
         return Error{source, QString(), tr("expected a JSON object with \"format\": \"curve-designer\"")};
     try {
