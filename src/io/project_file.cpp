@@ -7,6 +7,11 @@
 #include <QFileInfo>
 #include <QSaveFile>
 
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <unistd.h>
+
 namespace curves::io {
 
 namespace {
@@ -52,8 +57,24 @@ std::optional<Error> writeFileAtomically(const QString& path, const QByteArray& 
         file.cancelWriting();
         return Error{path, QString(), tr("cannot be written: %1").arg(reason)};
     }
+    // QSaveFile's commit() renames without syncing: make the data durable first, and check it
+    // (a failing fdatasync is a write that may not have reached the disk)
+    if (::fdatasync(file.handle()) != 0) {
+        const QString reason = QString::fromLocal8Bit(std::strerror(errno));
+        file.cancelWriting();
+        return Error{path, QString(), tr("cannot be written: the data did not reach the disk (%1)").arg(reason)};
+    }
     if (!file.commit())
         return Error{path, QString(), tr("cannot be written: %1").arg(file.errorString())};
+    // and the rename itself: sync the folder, so that a reported save survives a power cut
+    const QByteArray folder = QFile::encodeName(QFileInfo(path).absolutePath());
+    const int dir = ::open(folder.constData(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    const bool synced = dir >= 0 && ::fsync(dir) == 0;
+    const QString reason = synced ? QString() : QString::fromLocal8Bit(std::strerror(errno));
+    if (dir >= 0)
+        ::close(dir);
+    if (!synced)
+        return Error{path, QString(), tr("was written, but its folder could not be synced (%1): save again before relying on it").arg(reason)};
     return std::nullopt;
 }
 

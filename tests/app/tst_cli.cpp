@@ -9,6 +9,7 @@
 #include "support/bad_files.h"
 
 #include <QImage>
+#include <QDir>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
@@ -151,6 +152,20 @@ private slots:
         const QString err = QString::fromUtf8(p.readAllStandardError());
         QVERIFY2(err.contains(QStringLiteral("big.svg")), qPrintable(err));
         QVERIFY(!QFile::exists(target));  // no torn file left behind
+    }
+
+    void aSaveWhoseDataDidNotReachTheDiskIsReported()
+    {
+        QTemporaryDir scratch;
+        const QString target = scratch.filePath(QStringLiteral("drawing.svg"));
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("LD_PRELOAD"), QStringLiteral(FAIL_FDATASYNC_LIBRARY));
+        env.insert(QStringLiteral("ASAN_OPTIONS"), QStringLiteral("verify_asan_link_order=0"));  // the sanitizer build
+        const Run r = run({QStringLiteral("--export"), target, QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/chapter-cubic.curves")}, env);
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(QString::fromUtf8(r.err).contains(QStringLiteral("did not reach the disk")), r.err.constData());
+        QVERIFY(!QFile::exists(target));  // nothing claims to be saved
+        QCOMPARE(QDir(scratch.path()).entryList(QDir::Files | QDir::Hidden).size(), 0);  // and no temporary file is left
     }
 
     void anExportNeverOverwritesItsProject()
