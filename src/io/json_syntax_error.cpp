@@ -157,6 +157,36 @@ std::optional<Error> jsonDuplicateName(const QByteArray& json, const QString& so
                      .arg(lineAndColumn(json, s.duplicateAt))};
 }
 
+std::optional<Error> jsonLimitError(const QByteArray& json, const QString& source, int maxDepth, qsizetype maxStringBytes)
+{
+    const char* text = json.constData();
+    const qsizetype size = json.size();
+    auto at = [&](qsizetype offset) {
+        const QString path = pathOf(scan(json, offset).stack);
+        return lineAndColumn(json, offset) + (path.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(path));
+    };
+    int depth = 0;
+    for (qsizetype i = 0; i < size; ++i) {
+        const char c = text[i];
+        if (c == '"') {
+            const qsizetype open = i;
+            for (++i; i < size && text[i] != '"'; ++i) {
+                if (text[i] == '\\')
+                    ++i;
+                if (i - open > maxStringBytes)
+                    return Error{source, at(open), tr("a string of more than %L1 bytes, the most a project file allows in one string")
+                                                       .arg(maxStringBytes)};
+            }
+        } else if (c == '[' || c == '{') {
+            if (++depth > maxDepth)
+                return Error{source, lineAndColumn(json, i), tr("nested deeper than %1 levels; a project file needs at most 5").arg(maxDepth)};
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return std::nullopt;
+}
+
 Error jsonSyntaxError(const QByteArray& json, const QJsonParseError& error, const QString& source)
 {
     const Scan s = scan(json, error.offset);

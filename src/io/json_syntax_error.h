@@ -19,4 +19,10 @@ namespace curves::io {
 // silently), as an error at its JSON path ("version: given twice in one object ...").
 [[nodiscard]] std::optional<Error> jsonDuplicateName(const QByteArray& json, const QString& source);
 
+// Before parsing, in one pass: the first place the text nests deeper than `maxDepth` or holds a
+// string longer than `maxStringBytes` as written, as an error naming the limit, its line and
+// column and its JSON path; such a text is refused before the parser spends memory on it.
+[[nodiscard]] std::optional<Error> jsonLimitError(const QByteArray& json, const QString& source, int maxDepth,
+                                                  qsizetype maxStringBytes);
+
 }  // namespace curves::io

@@ -114,6 +114,8 @@ public:
             throw Failure{QStringLiteral("curves"), curves.isUndefined() ? tr("missing (a list of curves, possibly empty)")
                                                                         : tr("expected a list of curves, got %1").arg(describe(curves))};
         const QJsonArray list = curves.toArray();
+        if (list.size() > maxCurves)
+            throw Failure{QStringLiteral("curves"), tr("the project has %L1 curves; a file may hold at most %L2").arg(list.size()).arg(maxCurves)};
         for (qsizetype i = 0; i < list.size(); ++i)
             loaded.project.curves.push_back(curve(list.at(i), index(QStringLiteral("curves"), i), int(i)));
         loaded.warnings = m_warnings;
@@ -311,6 +313,8 @@ std::variant<LoadedProject, Error> readProject(const QByteArray& json, const QSt
 {
     if (json.trimmed().isEmpty())
         return Error{source, QString(), tr("the file is empty")};
+    if (auto tooLarge = jsonLimitError(json, source, maxNestingDepth, maxStringBytes))
+        return *tooLarge;
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
     if (parseError.error != QJsonParseError::NoError)

@@ -185,6 +185,21 @@ private slots:
         QCOMPARE(std::get<io::Error>(r).text(), QStringLiteral("big.curves: curves[1].points: the project has more than 4 points in all, the most a file may hold"));
         QVERIFY(std::holds_alternative<io::LoadedProject>(io::readProject(many, QStringLiteral("big.curves"), 5)));
 
+        // hostile structure is refused before it is parsed: 50 MB of '[', a 10 MB name
+        const QByteArray deep = QByteArray("{\"format\": \"curve-designer\", \"curves\": ") + QByteArray(50'000'000, '[');
+        QCOMPARE(std::get<io::Error>(io::readProject(deep, QStringLiteral("deep.curves"))).text(),
+                 QStringLiteral("deep.curves: line 1, column 71: nested deeper than 32 levels; a project file needs at most 5"));
+        const QByteArray longName = QByteArray("{\"format\": \"curve-designer\", \"version\": 1, \"curves\": [{\"kind\": \"natural\", \"name\": \"") +
+                                    QByteArray(10'000'000, 'a') + "\", \"points\": []}]}";
+        QCOMPARE(std::get<io::Error>(io::readProject(longName, QStringLiteral("name.curves"))).text(),
+                 QStringLiteral("name.curves: line 1, column 83 (curves[0].name): a string of more than 16,384 bytes, the most a project file allows in one string"));
+        const QByteArray escapedName = QByteArray("{\"format\": \"curve-designer\", \"title\": \"") + QByteArray("\\\"").repeated(9000) + "\"}";
+        QCOMPARE(std::get<io::Error>(io::readProject(escapedName, QStringLiteral("t.curves"))).location, QStringLiteral("line 1, column 39 (title)"));
+        QByteArray manyCurves = R"({"format": "curve-designer", "version": 1, "curves": [)";
+        manyCurves += QByteArray("{},").repeated(qsizetype(io::maxCurves)) + "{}]}";
+        QCOMPARE(std::get<io::Error>(io::readProject(manyCurves, QStringLiteral("m.curves"))).text(),
+                 QStringLiteral("m.curves: curves: the project has 1,000,001 curves; a file may hold at most 1,000,000"));
+
         QTemporaryDir dir;  // a sparse file just over the size limit is refused before it is read
         const QString huge = dir.filePath(QStringLiteral("huge.curves"));
         QFile f(huge);
