@@ -8,6 +8,7 @@ add_library(curves_io STATIC
     project_file.cpp
     project_reader.cpp
     project_writer.cpp
+    recovery_store.cpp
     sample_csv.cpp
     svg_writer.cpp
 )

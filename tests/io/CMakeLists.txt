@@ -3,3 +3,10 @@ foreach(test
         tst_export)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::io Qt6::Gui)
 endforeach()
+
+# SIGKILL during saves: a real subprocess saving over and over
+add_executable(save_worker save_worker.cpp)
+target_link_libraries(save_worker PRIVATE curves::io curves_warnings)
+curves_add_test(tst_save_kill SOURCES tst_save_kill.cpp LIBS curves::io)
+target_compile_definitions(tst_save_kill PRIVATE SAVE_WORKER="$<TARGET_FILE:save_worker>")
+add_dependencies(tst_save_kill save_worker)
