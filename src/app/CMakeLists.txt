@@ -7,13 +7,16 @@ target_link_libraries(curves_cli PUBLIC curves::io PRIVATE curves_warnings)
 target_compile_definitions(curves_cli PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)
 
 add_library(curves_app STATIC
+    autosaver.cpp
     dialogs.cpp
     export_dialog.cpp
     main_window.cpp
     main_window_files.cpp
     main_window_menus.cpp
+    main_window_recovery.cpp
     preferences_dialog.cpp
     print_drawing.cpp
+    recovery_dialog.cpp
     shortcuts.cpp
     panels/curves_panel.cpp
     panels/equations_panel.cpp

@@ -8,6 +8,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QIcon>
+#include <QTimer>
 
 #include <csignal>
 
@@ -59,5 +60,7 @@ int main(int argc, char* argv[])
     const QStringList files = arguments.mid(1);
     if (!files.isEmpty() && !files.front().startsWith(QLatin1Char('-')))
         window.openFile(files.front());
+    // after a crash: the autosaved drawings, once the window is up
+    QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
     return QApplication::exec();
 }

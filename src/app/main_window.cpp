@@ -1,5 +1,6 @@
 #include "app/main_window.h"
 
+#include "app/autosaver.h"
 #include "app/panels/curves_panel.h"
 #include "app/panels/equations_panel.h"
 #include "app/panels/points_panel.h"
@@ -46,7 +47,14 @@ MainWindow::MainWindow(QWidget* parent)
     buildExamplesMenu();
     readSettings();
     rebuildRecentMenu();
+    m_autosaver = new Autosaver(m_document, [this] { return io::RecoveryInfo{m_path, m_untitledName}; }, io::defaultRecoveryStore(), this);
+    m_autosaver->setIntervalSeconds(autosaveSecondsSetting());
+    connect(m_autosaver, &Autosaver::written, this, [this](const QString& error) {
+        if (!error.isEmpty())
+            statusBar()->showMessage(tr("Autosave failed: %1. Your changes are still open here; save them to keep them.").arg(error), 10000);
+    });
     connect(&m_document.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+    connect(&m_document.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateFileActions);
     connect(&m_document, &model::Document::modelReset, this, &MainWindow::updateTitle);
     connect(&m_document, &model::Document::documentPropertiesChanged, this, [this] {
         m_view->setUnits(m_document.project().units);
@@ -190,6 +198,7 @@ void MainWindow::closeEvent(QCloseEvent* event)
         return;
     }
     writeSettings();
+    m_autosaver->discard();  // saved, or the user said to discard the changes
     event->accept();
 }
 

@@ -24,8 +24,13 @@ class CurveScene;
 class CurveView;
 }  // namespace curves::view
 
+namespace curves::io {
+struct RecoveryEntry;
+}
+
 namespace curves::app {
 
+class Autosaver;
 class CurvesPanel;
 class EquationsPanel;
 class PointsPanel;
@@ -60,6 +65,17 @@ public:
 
     // Save / Discard / Cancel when there are unsaved changes; true if it is fine to go on.
     bool maybeSave();
+
+    // main_window_recovery.cpp: after a crash, the autosaved drawings waiting in the recovery
+    // store are offered (Recover / Discard / Later); recovered ones open here if this window is
+    // empty, else each in a new window. Nothing happens when none are waiting.
+    void offerRecovery(bool sayIfNone = false);
+    // Opens a recovered drawing: modified, with its original path; false (and a message) if it
+    // cannot be read or another window took it.
+    bool recover(const io::RecoveryEntry& entry);
+    // File > Revert to Saved: the file as last saved, after a confirmation if there are changes.
+    void revertToSaved();
+    [[nodiscard]] Autosaver& autosaver() noexcept { return *m_autosaver; }
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -96,6 +112,8 @@ private:
     void rebuildRecentMenu();
     void buildExamplesMenu();
     void adopt(model::Project project, const QString& path, const QStringList& warnings);
+    void updateFileActions();  // Revert to Saved needs a file and changes
+    [[nodiscard]] bool isEmptyUntitled() const;  // a fresh window: nothing drawn, nothing saved
 
     std::unique_ptr<Ui::MainWindow> m_ui;
     model::Document m_document;
@@ -108,6 +126,7 @@ private:
     PointsPanel* m_points = nullptr;
     EquationsPanel* m_equations = nullptr;
     QUndoView* m_history = nullptr;
+    Autosaver* m_autosaver = nullptr;
     QLabel* m_position = nullptr;
     QLabel* m_zoom = nullptr;
     QLabel* m_diagnostics = nullptr;

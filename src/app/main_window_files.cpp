@@ -2,6 +2,7 @@
 
 #include "app/main_window.h"
 
+#include "app/autosaver.h"
 #include "app/export_dialog.h"
 #include "app/print_drawing.h"
 #include "io/project_file.h"
@@ -20,6 +21,7 @@
 #include <QPrintPreviewWidget>
 #include <QToolBar>
 #include <QPrinter>
+#include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -43,6 +45,7 @@ void MainWindow::adopt(model::Project project, const QString& path, const QStrin
     updateTitle();
     updateStatus();
     updateActions();
+    updateFileActions();
     // fit, and keep fitting while the window and its docks settle
     m_view->fitUntilUserNavigates();
     QTimer::singleShot(0, m_view, &view::CurveView::zoomToFit);
@@ -125,17 +128,67 @@ void MainWindow::openDialog()
 
 bool MainWindow::saveTo(const QString& path)
 {
+    if (backupOnSaveSetting()) {  // the previous version, as NAME.curves.bak
+        if (auto e = io::backUpBeforeSave(path)) {
+            QMessageBox::warning(this, tr("Cannot save"),
+                                 tr("%1\n\nThe backup of the previous version could not be made, so nothing was saved. "
+                                    "Free some space, or turn off backups in Preferences.").arg(e->text()));
+            return false;
+        }
+    }
     if (auto e = io::saveProject(path, m_document.project())) {
-        QMessageBox::warning(this, tr("Cannot save"), e->text());
+        QMessageBox box(QMessageBox::Warning, tr("Cannot save"),
+                        tr("%1\n\nThe file on disk was left as it was, and your changes are still open here. "
+                           "Free some space or choose another place with Save As.").arg(e->text()),
+                        QMessageBox::Ok, this);
+        box.setObjectName(QStringLiteral("saveErrorBox"));
+        box.exec();
         return false;
     }
     m_path = QFileInfo(path).absoluteFilePath();
     m_untitledName.clear();
-    m_document.undoStack().setClean();  // also ends merging: the next drag is a new step
+    m_document.undoStack().setClean();  // also ends merging (and removes the recovery entry)
     updateTitle();
+    updateFileActions();
     addRecentFile(m_path);
     statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 4000);
     return true;
+}
+
+void MainWindow::updateFileActions()
+{
+    m_ui->actionRevert->setEnabled(!m_path.isEmpty() && !m_document.undoStack().isClean());
+}
+
+bool MainWindow::isEmptyUntitled() const
+{
+    return m_path.isEmpty() && m_document.undoStack().isClean() && m_document.project().curves.empty();
+}
+
+void MainWindow::revertToSaved()
+{
+    if (m_path.isEmpty())
+        return;
+    if (!m_document.undoStack().isClean()) {
+        QMessageBox box(QMessageBox::Warning, tr("Revert to Saved"),
+                        tr("Throw away the changes since %1 was last saved? This cannot be undone.").arg(QFileInfo(m_path).fileName()),
+                        QMessageBox::Cancel, this);
+        box.setObjectName(QStringLiteral("revertBox"));
+        box.addButton(tr("&Revert"), QMessageBox::DestructiveRole)->setObjectName(QStringLiteral("revertButton"));
+        box.setDefaultButton(QMessageBox::Cancel);
+        box.exec();
+        if (box.clickedButton() == box.button(QMessageBox::Cancel) || box.clickedButton() == nullptr)
+            return;
+    }
+    auto loaded = io::loadProject(m_path);
+    if (const auto* e = std::get_if<io::Error>(&loaded)) {
+        QMessageBox::warning(this, tr("Cannot revert"), tr("%1\n\nThe drawing is left as it was.").arg(e->text()));
+        return;
+    }
+    auto& project = std::get<io::LoadedProject>(loaded);
+    const QString path = m_path;
+    adopt(std::move(project.project), path, project.warnings);
+    statusBar()->showMessage(tr("Reverted to the saved %1").arg(QFileInfo(path).fileName()), 4000);
 }
 
 bool MainWindow::save()

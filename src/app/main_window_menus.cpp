@@ -2,6 +2,7 @@
 
 #include "app/main_window.h"
 
+#include "app/autosaver.h"
 #include "app/dialogs.h"
 #include "app/preferences_dialog.h"
 #include "app/shortcuts.h"
@@ -99,7 +100,12 @@ void MainWindow::connectActions()
     connect(ui.actionPaste, &QAction::triggered, this, &MainWindow::pasteCurves);
     connect(ui.actionDelete, &QAction::triggered, this, &MainWindow::deleteSelection);
     connect(ui.actionSelectAll, &QAction::triggered, m_selection.get(), &model::Selection::selectAllPoints);
-    connect(ui.actionPreferences, &QAction::triggered, this, [this] { PreferencesDialog(this).exec(); });
+    connect(ui.actionPreferences, &QAction::triggered, this, [this] {
+        if (PreferencesDialog(this).exec() == QDialog::Accepted)
+            m_autosaver->setIntervalSeconds(autosaveSecondsSetting());
+    });
+    connect(ui.actionRevert, &QAction::triggered, this, &MainWindow::revertToSaved);
+    connect(ui.actionRecover, &QAction::triggered, this, [this] { offerRecovery(true); });
     connect(ui.actionZoomIn, &QAction::triggered, m_view, &view::CurveView::zoomIn);
     connect(ui.actionZoomOut, &QAction::triggered, m_view, &view::CurveView::zoomOut);
     connect(ui.actionZoomToFit, &QAction::triggered, m_view, &view::CurveView::zoomToFit);

@@ -1,5 +1,6 @@
 #include "app/preferences_dialog.h"
 
+#include "app/autosaver.h"
 #include "ui_preferences_dialog.h"
 
 #include <QSettings>
@@ -15,6 +16,8 @@ PreferencesDialog::PreferencesDialog(QWidget* parent) : QDialog(parent), m_ui(st
     m_ui->units->addItem(tr("Pixels (px, 1/96 in)"), QStringLiteral("px"));
     const QSettings settings;
     m_ui->units->setCurrentIndex(std::max(0, m_ui->units->findData(settings.value(QStringLiteral("new/units"), QStringLiteral("mm")))));
+    m_ui->autosaveSeconds->setValue(autosaveSecondsSetting());
+    m_ui->backup->setChecked(backupOnSaveSetting());
     connect(m_ui->buttons, &QDialogButtonBox::accepted, this, &PreferencesDialog::accept);
     connect(m_ui->buttons, &QDialogButtonBox::rejected, this, &PreferencesDialog::reject);
 }
@@ -23,7 +26,10 @@ PreferencesDialog::~PreferencesDialog() = default;
 
 void PreferencesDialog::accept()
 {
-    QSettings().setValue(QStringLiteral("new/units"), m_ui->units->currentData());
+    QSettings settings;
+    settings.setValue(QStringLiteral("new/units"), m_ui->units->currentData());
+    settings.setValue(QStringLiteral("files/autosaveSeconds"), m_ui->autosaveSeconds->value());
+    settings.setValue(QStringLiteral("files/backup"), m_ui->backup->isChecked());
     QDialog::accept();
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// Edit > Preferences (its form is ui/preferences_dialog.ui): the units of new drawings, kept in
-// QSettings ("new/units": mm, in or px).
+// Edit > Preferences (its form is ui/preferences_dialog.ui), kept in QSettings: the units of new
+// drawings ("new/units": mm, in or px), the autosave interval ("files/autosaveSeconds", 0: off)
+// and whether a save keeps a .bak of the previous version ("files/backup").
 
 #include <QDialog>
 

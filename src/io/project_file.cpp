@@ -78,6 +78,19 @@ std::optional<Error> writeFileAtomically(const QString& path, const QByteArray& 
     return std::nullopt;
 }
 
+std::optional<Error> backUpBeforeSave(const QString& path)
+{
+    QFile current(path);
+    if (!current.exists())
+        return std::nullopt;
+    if (!current.open(QIODevice::ReadOnly))
+        return Error{path, QString(), tr("cannot be read to back it up: %1").arg(current.errorString())};
+    const QByteArray data = current.readAll();
+    if (current.error() != QFileDevice::NoError)
+        return Error{path, QString(), tr("cannot be read to back it up: %1").arg(current.errorString())};
+    return writeFileAtomically(path + QStringLiteral(".bak"), data);
+}
+
 std::optional<Error> saveProject(const QString& path, const model::Project& project)
 {
     return writeFileAtomically(path, writeProject(project));

@@ -12,6 +12,10 @@ namespace curves::io {
 // Nothing on success.
 [[nodiscard]] std::optional<Error> saveProject(const QString& path, const model::Project& project);
 
+// Before a save over `path`: its current contents go to `path` + ".bak", atomically (nothing to
+// do when there is no file yet).
+[[nodiscard]] std::optional<Error> backUpBeforeSave(const QString& path);
+
 // Writes `data` to `path` atomically; used by every exporter too.
 [[nodiscard]] std::optional<Error> writeFileAtomically(const QString& path, const QByteArray& data);
 

@@ -10,3 +10,10 @@ add_dependencies(tst_cli curvedesigner fail_fdatasync)
 # The window, driven through its widgets offscreen.
 curves_add_test(tst_main_window SOURCES tst_main_window.cpp LIBS curves::app)
 curves_add_test(tst_window_consistency SOURCES tst_window_consistency.cpp LIBS curves::app)
+
+# Autosave and recovery: a real window process killed after an autosave, then recovered.
+add_executable(autosave_worker autosave_worker.cpp)
+target_link_libraries(autosave_worker PRIVATE curves::app curves_warnings)
+curves_add_test(tst_autosave SOURCES tst_autosave.cpp LIBS curves::app)
+target_compile_definitions(tst_autosave PRIVATE AUTOSAVE_WORKER="$<TARGET_FILE:autosave_worker>")
+add_dependencies(tst_autosave autosave_worker)

@@ -80,4 +80,14 @@ inline void answerNextMessageBox(QMessageBox::StandardButton button, QString* te
     });
 }
 
+// Clicks the button named `buttonName` in the next modal dialog (a custom button of a box or dialog).
+inline void clickInNextModal(const QString& buttonName)
+{
+    QTimer::singleShot(0, [buttonName] {
+        if (QWidget* modal = QApplication::activeModalWidget())
+            if (auto* button = modal->findChild<QAbstractButton*>(buttonName))
+                button->click();
+    });
+}
+
 }  // namespace curves::test
