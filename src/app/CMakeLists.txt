@@ -8,6 +8,7 @@ target_compile_definitions(curves_cli PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_T
 
 add_library(curves_app STATIC
     autosaver.cpp
+    background_work.cpp
     dialogs.cpp
     export_dialog.cpp
     main_window.cpp
@@ -16,6 +17,7 @@ add_library(curves_app STATIC
     main_window_recovery.cpp
     preferences_dialog.cpp
     print_drawing.cpp
+    project_loading.cpp
     recovery_dialog.cpp
     shortcuts.cpp
     panels/curves_panel.cpp

@@ -3,7 +3,9 @@
 #include "app/main_window.h"
 
 #include "app/autosaver.h"
+#include "app/background_work.h"
 #include "app/export_dialog.h"
+#include "app/project_loading.h"
 #include "app/print_drawing.h"
 #include "io/project_file.h"
 #include "io/exporter.h"
@@ -77,7 +79,13 @@ bool MainWindow::isBundledExample(const QString& path)
 
 bool MainWindow::openFile(const QString& path)
 {
-    auto loaded = io::loadProject(path);
+    const QString name = QFileInfo(path).fileName();
+    auto result = loadWithProgress(this, path, name);
+    if (!result) {
+        statusBar()->showMessage(tr("Opening %1 was cancelled; the drawing is as it was").arg(name), 6000);
+        return false;
+    }
+    auto& loaded = *result;
     if (const auto* e = std::get_if<io::Error>(&loaded)) {
         QMessageBox box(QMessageBox::Warning, tr("Cannot open %1").arg(QFileInfo(path).fileName()), e->text(),
                         QMessageBox::Ok, this);
@@ -128,19 +136,28 @@ void MainWindow::openDialog()
 
 bool MainWindow::saveTo(const QString& path)
 {
-    if (backupOnSaveSetting()) {  // the previous version, as NAME.curves.bak
-        if (auto e = io::backUpBeforeSave(path)) {
-            QMessageBox::warning(this, tr("Cannot save"),
-                                 tr("%1\n\nThe backup of the previous version could not be made, so nothing was saved. "
-                                    "Free some space, or turn off backups in Preferences.").arg(e->text()));
-            return false;
-        }
-    }
-    if (auto e = io::saveProject(path, m_document.project())) {
+    // the document is copied here and written there: a large drawing does not freeze the window
+    struct Outcome {
+        std::optional<io::Error> backup, save;
+    };
+    const bool backup = backupOnSaveSetting();  // the previous version, as NAME.curves.bak
+    const Outcome outcome = *runWithProgress<Outcome>(
+        this, tr("Saving %1…").arg(QFileInfo(path).fileName()),
+        [path, backup, project = m_document.project()] {
+            Outcome o;
+            if (backup)
+                o.backup = io::backUpBeforeSave(path);
+            if (!o.backup)
+                o.save = io::saveProject(path, project);
+            return o;
+        },
+        Cancel::NotOffered);  // a save is all or nothing already
+    if (outcome.backup || outcome.save) {
+        const QString advice = outcome.backup
+            ? tr("The backup of the previous version could not be made, so nothing was saved. Free some space, or turn off backups in Preferences.")
+            : tr("The file on disk was left as it was, and your changes are still open here. Free some space or choose another place with Save As.");
         QMessageBox box(QMessageBox::Warning, tr("Cannot save"),
-                        tr("%1\n\nThe file on disk was left as it was, and your changes are still open here. "
-                           "Free some space or choose another place with Save As.").arg(e->text()),
-                        QMessageBox::Ok, this);
+                        tr("%1\n\n%2").arg((outcome.backup ? outcome.backup : outcome.save)->text(), advice), QMessageBox::Ok, this);
         box.setObjectName(QStringLiteral("saveErrorBox"));
         box.exec();
         return false;
@@ -180,12 +197,14 @@ void MainWindow::revertToSaved()
         if (box.clickedButton() == box.button(QMessageBox::Cancel) || box.clickedButton() == nullptr)
             return;
     }
-    auto loaded = io::loadProject(m_path);
-    if (const auto* e = std::get_if<io::Error>(&loaded)) {
+    auto loaded = loadWithProgress(this, m_path, QFileInfo(m_path).fileName());
+    if (!loaded)
+        return;  // cancelled: the drawing is as it was
+    if (const auto* e = std::get_if<io::Error>(&*loaded)) {
         QMessageBox::warning(this, tr("Cannot revert"), tr("%1\n\nThe drawing is left as it was.").arg(e->text()));
         return;
     }
-    auto& project = std::get<io::LoadedProject>(loaded);
+    auto& project = std::get<io::LoadedProject>(*loaded);
     const QString path = m_path;
     adopt(std::move(project.project), path, project.warnings);
     statusBar()->showMessage(tr("Reverted to the saved %1").arg(QFileInfo(path).fileName()), 4000);
@@ -235,10 +254,27 @@ void MainWindow::exportDialog()
     ExportDialog dialog(m_document, m_selection->currentCurve(), base, this);
     if (dialog.exec() != QDialog::Accepted)
         return;
-    if (auto e = io::exportDrawing(m_document.project(), dialog.path(), dialog.options(), m_path))
-        QMessageBox::warning(this, tr("Cannot export"), e->text());
+    const QString target = dialog.path(), name = QFileInfo(target).fileName();
+    auto bytes = runWithProgress<std::variant<QByteArray, io::Error>>(
+        this, tr("Exporting %1…").arg(name),
+        [project = m_document.project(), target, options = dialog.options(), source = m_path] {
+            return io::exportedBytes(project, target, options, source);
+        });
+    if (!bytes) {
+        statusBar()->showMessage(tr("The export was cancelled; nothing was written"), 6000);
+        return;
+    }
+    std::optional<io::Error> error;
+    if (const auto* e = std::get_if<io::Error>(&*bytes))
+        error = *e;
     else
-        statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(dialog.path()).fileName()), 4000);
+        error = *runWithProgress<std::optional<io::Error>>(
+            this, tr("Writing %1…").arg(name), [target, data = std::get<QByteArray>(*bytes)] { return io::writeFileAtomically(target, data); },
+            Cancel::NotOffered);
+    if (error)
+        QMessageBox::warning(this, tr("Cannot export"), tr("%1\n\nNothing was written; an older file of that name is as it was.").arg(error->text()));
+    else
+        statusBar()->showMessage(tr("Exported %1").arg(name), 4000);
 }
 
 namespace {

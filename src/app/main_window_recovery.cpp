@@ -3,6 +3,7 @@
 #include "app/main_window.h"
 
 #include "app/autosaver.h"
+#include "app/project_loading.h"
 #include "app/recovery_dialog.h"
 #include "io/project_file.h"
 #include "io/recovery_store.h"
@@ -57,13 +58,15 @@ bool MainWindow::recover(const io::RecoveryEntry& entry)
                              tr("Another Curve Designer window has taken this drawing; look for it there."));
         return false;
     }
-    auto loaded = io::loadProject(slot->documentFile());
-    if (const auto* e = std::get_if<io::Error>(&loaded)) {
+    auto loaded = loadWithProgress(this, slot->documentFile(), entry.displayName());
+    if (!loaded)
+        return false;  // cancelled: the entry stays for later
+    if (const auto* e = std::get_if<io::Error>(&*loaded)) {
         QMessageBox::warning(this, tr("Cannot recover %1").arg(entry.displayName()),
                              tr("%1\n\nThe autosaved copy is kept in %2.").arg(e->text(), QFileInfo(slot->documentFile()).absolutePath()));
         return false;
     }
-    auto& project = std::get<io::LoadedProject>(loaded);
+    auto& project = std::get<io::LoadedProject>(*loaded);
     m_untitledName = entry.info.untitledName;
     adopt(std::move(project.project), entry.info.originalPath, project.warnings);
     m_document.undoStack().resetClean();  // modified: the changes are not in the file yet

@@ -57,8 +57,8 @@ bool isSameFile(const QString& a, const QString& b)
            ::stat(QFile::encodeName(b).constData(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
-std::optional<Error> exportDrawing(const model::Project& project, const QString& target, const ExportOptions& options,
-                                   const QString& source)
+std::variant<QByteArray, Error> exportedBytes(const model::Project& project, const QString& target, const ExportOptions& options,
+                                              const QString& source)
 {
     if (isSameFile(target, source))
         return Error{target, QString(),
@@ -68,7 +68,13 @@ std::optional<Error> exportDrawing(const model::Project& project, const QString&
         return Error{target, QString(),
                      QCoreApplication::translate("Exporter", "cannot export to \"%1\" files; supported: .svg, .pdf, .png, .dxf")
                          .arg(QFileInfo(target).suffix())};
-    auto bytes = exportBytes(collectDrawing(project, options), *format, options, target);
+    return exportBytes(collectDrawing(project, options), *format, options, target);
+}
+
+std::optional<Error> exportDrawing(const model::Project& project, const QString& target, const ExportOptions& options,
+                                   const QString& source)
+{
+    auto bytes = exportedBytes(project, target, options, source);
     if (const auto* e = std::get_if<Error>(&bytes))
         return *e;
     return writeFileAtomically(target, std::get<QByteArray>(bytes));

@@ -21,8 +21,13 @@ enum class ExportFormat { Svg, Pdf, Png, Dxf };
 [[nodiscard]] std::variant<QByteArray, Error> exportBytes(const Drawing& drawing, ExportFormat format,
                                                           const ExportOptions& options, const QString& target);
 
-// Writes the export. `source`, the project's own file if it has one, is never overwritten: an
-// export to it (say a project that happens to be named .svg) is refused.
+// The bytes of the export to `target` (its format from the extension). `source`, the project's own
+// file if it has one, is never overwritten: an export to it (say a project that happens to be
+// named .svg) is refused.
+[[nodiscard]] std::variant<QByteArray, Error> exportedBytes(const model::Project& project, const QString& target,
+                                                            const ExportOptions& options, const QString& source = {});
+
+// Makes the export's bytes and writes them atomically.
 [[nodiscard]] std::optional<Error> exportDrawing(const model::Project& project, const QString& target,
                                                  const ExportOptions& options, const QString& source = {});
 

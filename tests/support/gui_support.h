@@ -13,6 +13,7 @@
 #include <QTest>
 #include <QTimer>
 
+#include <functional>
 #include <memory>
 
 namespace curves::test {
@@ -67,27 +68,38 @@ inline void closeWindow(std::unique_ptr<app::MainWindow>& window)
     window.reset();
 }
 
-// Answers the next modal message box with `button`, remembering its text.
-inline void answerNextMessageBox(QMessageBox::StandardButton button, QString* text = nullptr)
+// Runs `act` on the first modal widget for which `wanted` holds, looking every 10 ms from the event
+// loop (for up to 20 s): the window may run its loop before a dialog appears (work in the
+// background, a progress dialog), so the dialog is waited for, not assumed.
+inline void whenModal(std::function<bool(QWidget*)> wanted, std::function<void(QWidget*)> act, int triesLeft = 2000)
 {
-    QTimer::singleShot(0, [button, text] {
-        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-        if (!box)
-            return;
-        if (text)
-            *text = box->text();
-        box->button(button)->click();
+    QTimer::singleShot(triesLeft == 2000 ? 0 : 10, [wanted = std::move(wanted), act = std::move(act), triesLeft]() mutable {
+        QWidget* modal = QApplication::activeModalWidget();
+        if (modal && wanted(modal))
+            act(modal);
+        else if (triesLeft > 0)
+            whenModal(std::move(wanted), std::move(act), triesLeft - 1);
     });
 }
 
-// Clicks the button named `buttonName` in the next modal dialog (a custom button of a box or dialog).
+// Answers the next modal message box with `button`, remembering its text.
+inline void answerNextMessageBox(QMessageBox::StandardButton button, QString* text = nullptr)
+{
+    whenModal([](QWidget* w) { return qobject_cast<QMessageBox*>(w) != nullptr; },
+              [button, text](QWidget* w) {
+                  auto* box = static_cast<QMessageBox*>(w);
+                  if (text)
+                      *text = box->text();
+                  box->button(button)->click();
+              });
+}
+
+// Clicks the button named `buttonName` in the next modal dialog that has one (a custom button of a
+// box or dialog).
 inline void clickInNextModal(const QString& buttonName)
 {
-    QTimer::singleShot(0, [buttonName] {
-        if (QWidget* modal = QApplication::activeModalWidget())
-            if (auto* button = modal->findChild<QAbstractButton*>(buttonName))
-                button->click();
-    });
+    whenModal([buttonName](QWidget* w) { return w->findChild<QAbstractButton*>(buttonName) != nullptr; },
+              [buttonName](QWidget* w) { w->findChild<QAbstractButton*>(buttonName)->click(); });
 }
 
 }  // namespace curves::test
