@@ -5,6 +5,8 @@
 #include "io/sample_csv.h"
 
 #include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QLocale>
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QIODevice>
@@ -22,6 +24,39 @@ void say(QIODevice& err, const QString& message)
 {
     err.write((QStringLiteral("curvedesigner: ") + message + QLatin1Char('\n')).toUtf8());
 }
+
+// What a long command is doing, for a person watching a terminal: one line per stage with the
+// time it took ("curvedesigner: reading big.curves (41.6 MB)... 1.2 s"). Silent when stderr is
+// not a terminal, so scripts and logs get only the messages that matter.
+class Progress {
+public:
+    Progress(QIODevice& err, bool enabled) : m_err(enabled ? &err : nullptr) {}
+    ~Progress() { end(); }
+    Progress(const Progress&) = delete;
+    Progress& operator=(const Progress&) = delete;
+
+    void stage(const QString& what)
+    {
+        end();
+        if (!m_err)
+            return;
+        m_err->write((QStringLiteral("curvedesigner: ") + what + QStringLiteral("... ")).toUtf8());
+        m_clock.start();
+        m_open = true;
+    }
+    void end()  // before any other message, so it starts on a line of its own
+    {
+        if (!m_open)
+            return;
+        m_err->write(QStringLiteral("%1 s\n").arg(double(m_clock.elapsed()) / 1000.0, 0, 'f', 1).toUtf8());
+        m_open = false;
+    }
+
+private:
+    QIODevice* m_err;
+    QElapsedTimer m_clock;
+    bool m_open = false;
+};
 
 struct Options {
     QCommandLineOption sample{QStringLiteral("sample"),
@@ -88,9 +123,11 @@ std::variant<io::ExportOptions, QString> exportOptions(const QCommandLineParser&
 }
 
 // The project, refused (with its message) if any curve cannot be solved; warnings are passed on.
-std::optional<io::LoadedProject> loadForCli(const QString& path, QIODevice& err)
+std::optional<io::LoadedProject> loadForCli(const QString& path, QIODevice& err, Progress& progress)
 {
+    progress.stage(tr("reading %1 (%2)").arg(QFileInfo(path).fileName(), QLocale::system().formattedDataSize(QFileInfo(path).size())));
     auto loaded = io::loadProject(path);
+    progress.end();
     if (const auto* e = std::get_if<io::Error>(&loaded)) {
         say(err, e->text());
         return std::nullopt;
@@ -105,7 +142,7 @@ std::optional<io::LoadedProject> loadForCli(const QString& path, QIODevice& err)
     return std::move(project);
 }
 
-int sample(const QString& countText, const QString& path, QIODevice& out, QIODevice& err)
+int sample(const QString& countText, const QString& path, QIODevice& out, QIODevice& err, Progress& progress)
 {
     bool ok = false;
     const int n = countText.toInt(&ok);
@@ -113,27 +150,33 @@ int sample(const QString& countText, const QString& path, QIODevice& out, QIODev
         say(err, tr("--sample: N must be a whole number from 2 to 1000000, got \"%1\"").arg(countText));
         return InvalidInput;
     }
-    const auto project = loadForCli(path, err);
+    const auto project = loadForCli(path, err, progress);
     if (!project)
         return InvalidInput;
-    if (auto e = io::writeSamples(project->project, n, out, path)) {
+    progress.stage(tr("solving and sampling"));
+    const auto e = io::writeSamples(project->project, n, out, path);
+    progress.end();
+    if (e) {
         say(err, e->text());
         return InvalidInput;
     }
     return Success;
 }
 
-int exportDrawing(const QString& target, const QString& path, const io::ExportOptions& options, QIODevice& err)
+int exportDrawing(const QString& target, const QString& path, const io::ExportOptions& options, QIODevice& err, Progress& progress)
 {
     if (!io::exportFormatFor(target)) {
         say(err, tr("%1: cannot export to \"%2\" files; supported: .svg, .pdf, .png, .dxf")
                      .arg(target, QFileInfo(target).suffix()));
         return InvalidInput;
     }
-    const auto project = loadForCli(path, err);
+    const auto project = loadForCli(path, err, progress);
     if (!project)
         return InvalidInput;
-    if (auto e = io::exportDrawing(project->project, target, options, path)) {
+    progress.stage(tr("exporting %1").arg(QFileInfo(target).fileName()));
+    const auto e = io::exportDrawing(project->project, target, options, path);
+    progress.end();
+    if (e) {
         say(err, e->text());
         return InvalidInput;
     }
@@ -167,8 +210,9 @@ bool isHeadless(const QStringList& arguments)
     return false;
 }
 
-int runCli(const QStringList& arguments, QIODevice& out, QIODevice& err)
+int runCli(const QStringList& arguments, QIODevice& out, QIODevice& err, bool showProgress)
 {
+    Progress progress(err, showProgress);
     QCommandLineParser parser;
     const Options options;
     options.addTo(parser);
@@ -196,14 +240,14 @@ int runCli(const QStringList& arguments, QIODevice& out, QIODevice& err)
         return InvalidInput;
     }
     if (sampling)
-        return sample(parser.value(options.sample), files.front(), out, err);
+        return sample(parser.value(options.sample), files.front(), out, err, progress);
     if (exporting) {
         const auto exportOptions_ = exportOptions(parser, options);
         if (const auto* message = std::get_if<QString>(&exportOptions_)) {
             say(err, *message);
             return InvalidInput;
         }
-        return exportDrawing(parser.value(options.exportTo), files.front(), std::get<io::ExportOptions>(exportOptions_), err);
+        return exportDrawing(parser.value(options.exportTo), files.front(), std::get<io::ExportOptions>(exportOptions_), err, progress);
     }
     say(err, tr("nothing to do: use --sample or --export, or run without options to open the designer"));
     return InvalidInput;

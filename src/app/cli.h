@@ -19,7 +19,8 @@ enum ExitCode : int {
 [[nodiscard]] bool needsGuiApplication(const QStringList& arguments);
 
 // Runs a headless action; arguments[0] is the program name. Output goes to `out` (stdout),
-// messages to `err` (stderr).
-[[nodiscard]] int runCli(const QStringList& arguments, QIODevice& out, QIODevice& err);
+// messages to `err` (stderr), and with `showProgress` (stderr is a terminal) a line per stage of
+// reading, solving and writing, with its time.
+[[nodiscard]] int runCli(const QStringList& arguments, QIODevice& out, QIODevice& err, bool showProgress = false);
 
 }  // namespace curves::app

@@ -11,6 +11,7 @@
 #include <QTimer>
 
 #include <csignal>
+#include <unistd.h>
 
 namespace {
 
@@ -40,7 +41,7 @@ int main(int argc, char* argv[])
             QFile out, err;
             if (!out.open(stdout, QIODevice::WriteOnly) || !err.open(stderr, QIODevice::WriteOnly))
                 return int(curves::app::InvalidInput);
-            return curves::app::runCli(arguments, out, err);
+            return curves::app::runCli(arguments, out, err, ::isatty(STDERR_FILENO) == 1);
         };
         if (curves::app::needsGuiApplication(arguments)) {  // painting, but never a window
             if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))

@@ -11,6 +11,7 @@
 #include <QImage>
 #include <QDir>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QXmlStreamReader>
@@ -121,6 +122,30 @@ private slots:
                            QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/chapter-cubic.curves")});
         QCOMPARE(r.exitCode, 0);
         QCOMPARE(r.out, QByteArray("curve,segment,t,x,y\n0,0,0,-1,2\n0,0,1,0,0\n0,1,0,0,0\n0,1,1,1,-2\n0,2,0,1,-2\n0,2,1,2,0\n"));
+    }
+
+    void progressIsShownOnlyOnATerminal()
+    {
+        const QString example = QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/bspline-outline.curves");
+        const Run piped = run({QStringLiteral("--sample"), QStringLiteral("3"), example});
+        QCOMPARE(piped.exitCode, 0);
+        QCOMPARE(piped.err, QByteArray());  // not a terminal: only messages that matter
+        // script(1) gives the program a terminal for stderr; the samples go to a file
+        const QString csv = dir.filePath(QStringLiteral("progress.csv")), svg = dir.filePath(QStringLiteral("progress.svg"));
+        for (const QString& command : {QStringLiteral("%1 --sample 3 %2 > %3").arg(QStringLiteral(CURVEDESIGNER_EXE), example, csv),
+                                       QStringLiteral("%1 --export %3 %2").arg(QStringLiteral(CURVEDESIGNER_EXE), example, svg)}) {
+            QProcess p;
+            p.start(QStringLiteral("script"), {QStringLiteral("-qec"), command, QStringLiteral("/dev/null")});
+            QVERIFY(p.waitForFinished(60000));
+            QCOMPARE(p.exitCode(), 0);
+            const QString shown = QString::fromUtf8(p.readAllStandardOutput());
+            QVERIFY2(shown.contains(QRegularExpression(QStringLiteral("curvedesigner: reading bspline-outline.curves \\(.+\\)\\.\\.\\. [0-9]+\\.[0-9] s"))),
+                     qPrintable(shown));
+            QVERIFY2(shown.contains(QStringLiteral("solving and sampling... ")) || shown.contains(QStringLiteral("exporting progress.svg... ")), qPrintable(shown));
+        }
+        QFile samples(csv);
+        QVERIFY(samples.open(QIODevice::ReadOnly));
+        QCOMPARE(samples.readAll(), piped.out);  // the samples are untouched by the progress lines
     }
 
     void aFullDiskIsAnErrorNotAShortFile()
