@@ -3,8 +3,11 @@
 #include "io/project_writer.h"
 
 #include <QCoreApplication>
+#include <QDateTime>
+#include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QRegularExpression>
 #include <QSaveFile>
 
 #include <cerrno>
@@ -41,8 +44,22 @@ std::variant<LoadedProject, Error> loadProject(const QString& path)
     return readProject(data, path);
 }
 
+int removeStaleSaveTemporaries(const QString& path)
+{
+    const QFileInfo target(path);
+    const QRegularExpression temporary(QStringLiteral("^%1\\.[A-Za-z0-9]{6}$").arg(QRegularExpression::escape(target.fileName())));
+    const QDateTime staleBefore = QDateTime::currentDateTime().addSecs(-600);
+    int removed = 0;
+    const QDir dir = target.absoluteDir();
+    for (const QFileInfo& f : dir.entryInfoList({target.fileName() + QStringLiteral(".??????")}, QDir::Files | QDir::Hidden))
+        if (temporary.match(f.fileName()).hasMatch() && f.lastModified() < staleBefore && QFile::remove(f.absoluteFilePath()))
+            ++removed;
+    return removed;
+}
+
 std::optional<Error> writeFileAtomically(const QString& path, const QByteArray& data)
 {
+    removeStaleSaveTemporaries(path);
     QSaveFile file(path);
     // Unbuffered: with Qt's write buffer a short write (full disk, file size limit) is lost at
     // commit() and a truncated file replaces the old one (seen with Qt 6.4.2); unbuffered, write()

@@ -16,7 +16,12 @@ namespace curves::io {
 // do when there is no file yet).
 [[nodiscard]] std::optional<Error> backUpBeforeSave(const QString& path);
 
-// Writes `data` to `path` atomically; used by every exporter too.
+// Writes `data` to `path` atomically; used by every exporter too. Temporary files of earlier
+// saves of `path` that were killed (where the file system has no O_TMPFILE, QSaveFile names them
+// NAME.XXXXXX) are removed first once they are over 10 minutes old: no live save is that slow.
 [[nodiscard]] std::optional<Error> writeFileAtomically(const QString& path, const QByteArray& data);
+
+// The removal itself; returns how many were removed.
+int removeStaleSaveTemporaries(const QString& path);
 
 }  // namespace curves::io

@@ -10,6 +10,7 @@
 #include <QDir>
 #include <QFile>
 #include <QJsonDocument>
+#include <QDateTime>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -236,6 +237,26 @@ private slots:
         QVERIFY(after.open(QIODevice::ReadOnly));
         QCOMPARE(after.readAll(), before);
         QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("keep.curves")});  // no temporary left
+    }
+
+    void aSaveRemovesStaleTemporariesOfItsFileOnly()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("p.curves"));
+        auto touch = [&](const QString& name, int ageSeconds) {
+            QFile f(dir.filePath(name));
+            QVERIFY(f.open(QIODevice::WriteOnly) && f.write("torn") == 4 && f.flush());
+            QVERIFY(f.setFileTime(QDateTime::currentDateTime().addSecs(-ageSeconds), QFileDevice::FileModificationTime));
+        };
+        touch(QStringLiteral("p.curves.Ab12Cd"), 3600);  // left by a killed save an hour ago
+        touch(QStringLiteral("p.curves.Xy98Zw"), 10);    // maybe a save running right now
+        touch(QStringLiteral("p.curves.bak"), 3600);     // not a temporary
+        touch(QStringLiteral("q.curves.Ab12Cd"), 3600);  // another file's
+        QVERIFY(!io::saveProject(path, model::Project{}));
+        QStringList left = QDir(dir.path()).entryList(QDir::Files);
+        left.sort();
+        QCOMPARE(left, (QStringList{QStringLiteral("p.curves"), QStringLiteral("p.curves.Xy98Zw"), QStringLiteral("p.curves.bak"),
+                                    QStringLiteral("q.curves.Ab12Cd")}));
     }
 
     void everyBadFileGivesItsMessage()
