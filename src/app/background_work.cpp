@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QGuiApplication>
 #include <QEventLoop>
 #include <QProgressDialog>
 #include <QThread>
@@ -42,6 +43,7 @@ bool runWithProgress(QWidget* parent, const QString& label, std::function<void()
     const QString cancelText = cancel == Cancel::Offered ? QCoreApplication::translate("BackgroundWork", "Cancel") : QString();
     QProgressDialog dialog(label, cancelText, 0, 0, parent);
     dialog.setObjectName(QStringLiteral("progressDialog"));
+    dialog.setWindowTitle(QGuiApplication::applicationDisplayName());
     dialog.setWindowModality(parent ? Qt::WindowModal : Qt::ApplicationModal);
     dialog.setMinimumDuration(0);
     QEventLoop loop;

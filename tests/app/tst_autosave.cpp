@@ -3,6 +3,7 @@
 // rule, the recovery dialog's Recover / Discard / Later, Revert to Saved, .bak backups, and a
 // save to a full disk that keeps the old file and the changes.
 
+#include "support/file_size_limit.h"
 #include "support/gui_support.h"
 
 #include "app/autosaver.h"
@@ -20,9 +21,6 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTreeWidget>
-
-#include <csignal>
-#include <sys/resource.h>
 
 using namespace curves;
 
@@ -53,6 +51,11 @@ QString writeSample(const QTemporaryDir& dir, const QString& name = QStringLiter
     return io::saveProject(path, p) ? QString() : path;
 }
 
+bool storeIsEmpty()
+{
+    return QDir(io::defaultRecoveryStore()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot).isEmpty();
+}
+
 // A worker process (autosave_worker) that autosaved an edit of `file` and is still running.
 struct Worker {
     QProcess process;
@@ -70,6 +73,17 @@ struct Worker {
         process.waitForFinished();
     }
 };
+
+// A sample file, edited and autosaved by a worker that was then killed: what a crash leaves.
+QString crashedEdit(const QTemporaryDir& dir)
+{
+    const QString path = writeSample(dir);
+    Worker worker;
+    if (!worker.start(path))
+        return {};
+    worker.kill();
+    return path;
+}
 
 }  // namespace
 
@@ -103,7 +117,7 @@ private slots:
 
         QVERIFY(w->saveTo(path));  // the file holds it now: no recovery copy
         QVERIFY(!QFile::exists(recovery));
-        QVERIFY(QDir(io::defaultRecoveryStore()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot).isEmpty());
+        QVERIFY(storeIsEmpty());
         test::closeWindow(w);
     }
 
@@ -180,7 +194,7 @@ private slots:
         QVERIFY(QFile::exists(w->autosaver().recoveryFile()));
         QVERIFY(io::recoverableEntries(io::defaultRecoveryStore()).empty());
         QVERIFY(w->saveTo(path));
-        QVERIFY(QDir(io::defaultRecoveryStore()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot).isEmpty());
+        QVERIFY(storeIsEmpty());
         auto reloaded = io::loadProject(path);
         QCOMPARE(std::get<io::LoadedProject>(reloaded).project.curves.size(), std::size_t(2));
         test::closeWindow(w);
@@ -189,10 +203,7 @@ private slots:
     void laterKeepsTheCopiesAndDiscardDeletesThem()
     {
         QTemporaryDir dir;
-        const QString path = writeSample(dir);
-        Worker worker;
-        QVERIFY(worker.start(path));
-        worker.kill();
+        QVERIFY(!crashedEdit(dir).isEmpty());
         auto w = test::shownWindow();
         QVERIFY(w);
         test::clickInNextModal(QStringLiteral("laterButton"));
@@ -209,17 +220,15 @@ private slots:
         });
         action(*w, "actionRecover")->trigger();
         QVERIFY(io::recoverableEntries(io::defaultRecoveryStore()).empty());
-        QVERIFY(QDir(io::defaultRecoveryStore()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot).isEmpty());
+        QVERIFY(storeIsEmpty());
         test::closeWindow(w);
     }
 
     void aRecoveredDrawingOpensInANewWindowWhenThisOneIsInUse()
     {
         QTemporaryDir dir;
-        const QString path = writeSample(dir);
-        Worker worker;
-        QVERIFY(worker.start(path));
-        worker.kill();
+        const QString path = crashedEdit(dir);
+        QVERIFY(!path.isEmpty());
         auto w = test::shownWindow();
         QVERIFY(w && w->openFile(path));
         test::clickInNextModal(QStringLiteral("recoverButton"));
@@ -234,7 +243,7 @@ private slots:
         QCOMPARE(other->document().project().curves.size(), std::size_t(2));
         other->document().undoStack().setClean();  // closing it without the prompt ends its entry
         other->close();
-        QTRY_VERIFY(QDir(io::defaultRecoveryStore()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot).isEmpty());
+        QTRY_VERIFY(storeIsEmpty());
         test::closeWindow(w);
     }
 
@@ -290,18 +299,14 @@ private slots:
         for (int i = 0; i < 2000; ++i)
             many.emplace_back(i, i % 7, 0);
         w->editor().addCurve(engine::CurveKind::CatmullRom, many);
-        // writes beyond 4 KiB fail (EFBIG), as on a full disk
-        struct rlimit old {};
-        getrlimit(RLIMIT_FSIZE, &old);
-        const auto previous = std::signal(SIGXFSZ, SIG_IGN);
-        struct rlimit tight = old;
-        tight.rlim_cur = 4096;
-        QVERIFY(setrlimit(RLIMIT_FSIZE, &tight) == 0);
         QString message;
         test::answerNextMessageBox(QMessageBox::Ok, &message);
-        const bool saved = w->saveTo(path);
-        setrlimit(RLIMIT_FSIZE, &old);
-        std::signal(SIGXFSZ, previous);
+        bool saved = true;
+        {
+            const test::FileSizeLimit fullDisk(4096);  // writes beyond 4 KiB fail
+            QVERIFY(fullDisk.isActive());
+            saved = w->saveTo(path);
+        }
         QVERIFY(!saved);
         QVERIFY2(message.contains(QStringLiteral("cannot be written")) && message.contains(QStringLiteral("Free some space")), qPrintable(message));
         QCOMPARE(contents(path), before);

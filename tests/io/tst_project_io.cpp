@@ -6,17 +6,16 @@
 #include "io/project_file.h"
 #include "io/project_writer.h"
 #include "support/bad_files.h"
+#include "support/file_size_limit.h"
 
+#include <QDateTime>
 #include <QDir>
 #include <QFile>
 #include <QJsonDocument>
-#include <QDateTime>
 #include <QTemporaryDir>
 #include <QTest>
 
-#include <csignal>
 #include <random>
-#include <sys/resource.h>
 
 using namespace curves;
 using engine::CurveKind;
@@ -221,16 +220,12 @@ private slots:
         const QByteArray before = QFile(path).exists() ? [&] { QFile f(path); f.open(QIODevice::ReadOnly); return f.readAll(); }() : QByteArray();
         std::mt19937_64 rng(3);
         const model::Project big = randomProject(rng, 3);
-        // make writes beyond 1 KiB fail (EFBIG), as a full disk would; works for root too
-        struct rlimit old {};
-        getrlimit(RLIMIT_FSIZE, &old);
-        const auto previousHandler = std::signal(SIGXFSZ, SIG_IGN);
-        struct rlimit tight = old;
-        tight.rlim_cur = 1024;
-        QVERIFY(setrlimit(RLIMIT_FSIZE, &tight) == 0);
-        const auto error = io::saveProject(path, big);
-        setrlimit(RLIMIT_FSIZE, &old);
-        std::signal(SIGXFSZ, previousHandler);
+        std::optional<io::Error> error;
+        {
+            const test::FileSizeLimit fullDisk(1024);  // writes beyond 1 KiB fail, as on a full disk
+            QVERIFY(fullDisk.isActive());
+            error = io::saveProject(path, big);
+        }
         QVERIFY(error);
         QVERIFY2(error->text().startsWith(path + QStringLiteral(": cannot be written: ")), qPrintable(error->text()));
         QFile after(path);
