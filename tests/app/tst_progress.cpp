@@ -43,12 +43,13 @@ struct Gate {
     }
 };
 
+// Large enough to be worth a dialog at a 0 ms delay, small enough for the sanitizer build.
 QString writeLargeProject(const QTemporaryDir& dir)
 {
     model::Project p;
     model::CurveData c;
     c.spec.kind = engine::CurveKind::CatmullRom;
-    for (int i = 0; i < 300'000; ++i)
+    for (int i = 0; i < 5'000; ++i)
         c.spec.points.emplace_back(i * 0.01, (i % 13) * 0.1, 0.0);
     p.curves.push_back(c);
     const QString path = dir.filePath(QStringLiteral("large.curves"));
@@ -128,7 +129,7 @@ private slots:
         QVERIFY(w->statusBar()->currentMessage().contains(QStringLiteral("cancelled")));
         // and without Cancel it opens
         QVERIFY(w->openFile(large));
-        QCOMPARE(w->document().project().curves.front().spec.points.size(), std::size_t(300'000));
+        QCOMPARE(w->document().project().curves.front().spec.points.size(), std::size_t(5'000));
         test::closeWindow(w);
     }
 
