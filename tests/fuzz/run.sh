@@ -3,6 +3,7 @@
 # and the test files (docs/fuzzing.md). Fails on any crash, leak, timeout or round-trip
 # difference; a finding is left as crash-*/leak-*/timeout-* in the build's fuzz-findings folder.
 #   tests/fuzz/run.sh [SECONDS] [BUILD_DIR]      (defaults: 60, build/fuzz)
+# FUZZ_TIMEOUT (seconds an input may take, default 10) can be raised for runs on a busy machine.
 set -euo pipefail
 seconds=${1:-60}
 cd "$(dirname "$0")/../.."
@@ -19,10 +20,11 @@ for target in fuzz_project_loader; do
     status=0
     ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
         "$build/bin/$target" "$corpus" -dict=tests/fuzz/project.dict -max_total_time="$seconds" \
-        -max_len=65536 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+        -max_len=65536 -timeout="${FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 -print_final_stats=1 \
         -artifact_prefix="$findings/" >"$log" 2>&1 || status=$?
     grep -E '^(Done|stat::number_of_executed_units|stat::new_units_added|stat::peak_rss_mb)|cov: ' "$log" | tail -5
-    if [ "$status" -ne 0 ] || compgen -G "$findings/*" >/dev/null; then
+    # slow-unit-* files are notes, not findings
+    if [ "$status" -ne 0 ] || compgen -G "$findings/[!s]*" >/dev/null; then
         tail -60 "$log" >&2
         echo "$target: findings in $findings:" >&2
         ls "$findings" >&2
