@@ -51,6 +51,39 @@ double curvature(const PiecewiseCurve& curve, int segment, double t)
     return std::isfinite(k) ? k : 0.0;
 }
 
+double torsion(const PiecewiseCurve& curve, int segment, double t)
+{
+    const Vec3 b = curve.derivative(segment, t).cross(curve.secondDerivative(segment, t));
+    const double b2 = b.squaredNorm();
+    if (!(b2 > 0.0))
+        return 0.0;
+    const double tau = b.dot(curve.thirdDerivative(segment, t)) / b2;
+    return std::isfinite(tau) ? tau : 0.0;
+}
+
+Vec3 principalNormal(const PiecewiseCurve& curve, int segment, double t)
+{
+    const Vec3 d1 = curve.derivative(segment, t);
+    const Vec3 n = d1.cross(curve.secondDerivative(segment, t)).cross(d1);
+    const double length = n.norm();
+    if (!(length > 0.0) || !std::isfinite(length))
+        return Vec3::Zero();
+    return n / length;
+}
+
+CurvatureExtremes curvatureExtremes(const PiecewiseCurve& curve, int samplesPerSegment)
+{
+    CurvatureExtremes e;
+    const int n = std::max(2, samplesPerSegment);
+    for (int s = 0; s < curve.segmentCount(); ++s)
+        for (int j = 0; j < n; ++j) {
+            const double t = double(j) / double(n - 1);
+            e.maxCurvature = std::max(e.maxCurvature, std::abs(curvature(curve, s, t)));
+            e.maxTorsion = std::max(e.maxTorsion, std::abs(torsion(curve, s, t)));
+        }
+    return e;
+}
+
 double arcLength(const PiecewiseCurve& curve, int segment)
 {
     if (curve.segmentCount() == 0)

@@ -18,6 +18,23 @@ namespace curves::engine {
 // and 0 is returned.
 [[nodiscard]] double curvature(const PiecewiseCurve& curve, int segment, double t);
 
+// The space curve's Frenet quantities (any dimension; a plane curve has torsion 0 and its normal
+// in the plane). Torsion (P' x P'') . P''' / |P' x P''|²: how fast the curve leaves its osculating
+// plane, positive for a right-handed helix. The principal normal (P' x P'') x P', unit length,
+// points to the centre of curvature. Where P' x P'' vanishes (a straight stretch, an inflection,
+// a cusp) neither is defined, and 0 (a zero vector) is returned.
+[[nodiscard]] double torsion(const PiecewiseCurve& curve, int segment, double t);
+[[nodiscard]] Vec3 principalNormal(const PiecewiseCurve& curve, int segment, double t);
+
+// The largest |curvature| and |torsion| along the curve, from `samplesPerSegment` parameters per
+// segment, ends included (between samples a cubic's curvature changes smoothly, so 33 samples
+// find the maxima to a few per cent; tests state the bound they check).
+struct CurvatureExtremes {
+    double maxCurvature = 0.0;  // of |kappa|
+    double maxTorsion = 0.0;    // of |tau|
+};
+[[nodiscard]] CurvatureExtremes curvatureExtremes(const PiecewiseCurve& curve, int samplesPerSegment = 33);
+
 // Arc length of one segment and of the whole curve: adaptive 8-point Gauss-Legendre on |P'(t)|,
 // to 1e-12 relative per segment (so the total is within 1e-9 relative; see tests).
 [[nodiscard]] double arcLength(const PiecewiseCurve& curve, int segment);

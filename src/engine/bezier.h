@@ -21,9 +21,10 @@ struct CubicBezier {
     // Horner's rule in the power basis about the nearer end (t from p0, or 1 - t from p3): both
     // ends are exact, half the work of the Bernstein form, within a few ulps of it elsewhere.
     [[nodiscard]] CURVES_ALWAYS_INLINE Vec3 point(double t) const;
-    // dP/dt and d²P/dt².
+    // dP/dt, d²P/dt² and d³P/dt³ (constant on a cubic).
     [[nodiscard]] Vec3 derivative(double t) const;
     [[nodiscard]] Vec3 secondDerivative(double t) const;
+    [[nodiscard]] Vec3 thirdDerivative() const { return 6.0 * (p3 - 3.0 * c2 + 3.0 * c1 - p0); }
     // The two halves at t, each again a cubic Bézier (exact).
     [[nodiscard]] std::pair<CubicBezier, CubicBezier> split(double t) const;
     // The piece between parameters t0 < t1, reparameterized to [0, 1] (exact).

@@ -162,4 +162,18 @@ Vec3 PiecewiseCurve::secondDerivative(int segment, double t0) const
     return m_bezier[s].secondDerivative(t);
 }
 
+Vec3 PiecewiseCurve::thirdDerivative(int segment, double t0) const
+{
+    const auto at = locate(segment, t0);
+    if (!at)
+        return Vec3::Zero();
+    const auto [s, t] = *at;
+    if (m_kind == CurveKind::Polynomial) {
+        const double h = m_knotX[s + 1] - m_knotX[s];
+        const double x = std::lerp(m_knotX[s], m_knotX[s + 1], t);
+        return Vec3(0.0, h * h * h * m_polynomial.thirdDerivative(x), 0.0);
+    }
+    return m_bezier[s].thirdDerivative();
+}
+
 }  // namespace curves::engine

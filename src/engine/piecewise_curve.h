@@ -63,6 +63,7 @@ public:
     }
     [[nodiscard]] Vec3 derivative(int segment, double t) const;        // dP/dt
     [[nodiscard]] Vec3 secondDerivative(int segment, double t) const;  // d²P/dt²
+    [[nodiscard]] Vec3 thirdDerivative(int segment, double t) const;   // d³P/dt³
 
     // Calls visit(segment, t, point) for `perSegment` (at least 2) parameters
     // t = k / (perSegment - 1) of every segment in order, ends included, with the values point()

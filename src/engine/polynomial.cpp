@@ -21,6 +21,7 @@ BarycentricPolynomial::BarycentricPolynomial(std::vector<double> x, std::vector<
     }
     m_dy = differentiate(m_y);
     m_d2y = differentiate(m_dy);
+    m_d3y = differentiate(m_d2y);
 }
 
 std::vector<double> BarycentricPolynomial::differentiate(const std::vector<double>& values) const

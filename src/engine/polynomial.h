@@ -18,6 +18,7 @@ public:
     [[nodiscard]] double value(double x) const { return interpolate(m_y, x); }
     [[nodiscard]] double derivative(double x) const { return interpolate(m_dy, x); }
     [[nodiscard]] double secondDerivative(double x) const { return interpolate(m_d2y, x); }
+    [[nodiscard]] double thirdDerivative(double x) const { return interpolate(m_d3y, x); }
     // The Lebesgue function sum |l_j(x)|: how much rounding in the values is amplified at x.
     [[nodiscard]] double lebesgue(double x) const;
 
@@ -28,7 +29,7 @@ private:
     [[nodiscard]] std::vector<double> differentiate(const std::vector<double>& values) const;
 
     std::vector<double> m_x, m_w;        // nodes and barycentric weights (scaled; only ratios matter)
-    std::vector<double> m_y, m_dy, m_d2y;  // values, first and second derivatives at the nodes
+    std::vector<double> m_y, m_dy, m_d2y, m_d3y;  // values and the first three derivatives at the nodes
 };
 
 }  // namespace curves::engine

@@ -2,6 +2,9 @@
 //  - arc length of straight segments, of a parabola (sqrt(5)/2 + asinh(2)/4) and of a closed spline
 //    through 720 points on a circle (2 pi r), to 1e-9 relative or the spline's own error;
 //  - curvature of a circle-approximating spline (1/r) and its sign; a cusp gives 0, not NaN;
+//  - torsion and principal normal: exact on the twisted cubic (t, t², t³) (1e-12), a helix's
+//    constant curvature a/(a²+c²) and torsion c/(a²+c²) through an interpolating spline (O(h²)),
+//    0 on plane curves and straight lines; their sampled maxima;
 //  - bounding boxes contain dense samples and touch them on every side (1e-9);
 //  - the nearest point is no farther than any of 2000 samples per segment;
 //  - a flattened polyline stays within its tolerance of the curve;
@@ -9,6 +12,8 @@
 
 #include "engine/analysis.h"
 #include "support/engine_support.h"
+
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <numbers>
@@ -93,6 +98,78 @@ private slots:
         const double got = curvature(buildOrFail(helix), 100, 0.5);
         // the spline interpolates the helix, so its curvature is within O(h²) of the helix's
         QVERIFY2(std::abs(got - k) <= 2e-4 * k, qPrintable(QString("%1 vs %2").arg(got, 0, 'g', 12).arg(k, 0, 'g', 12)));
+    }
+
+    void torsionAndNormalOfTheTwistedCubicAreExact()
+    {
+        // (t, t², t³) on [0, 1] is one cubic: Bézier controls from its power form
+        CurveSpec spec;
+        spec.kind = CurveKind::Bezier;
+        spec.dimension = 3;
+        spec.points = {Vec3(0, 0, 0), Vec3(1.0 / 3, 0, 0), Vec3(2.0 / 3, 1.0 / 3, 0), Vec3(1, 1, 1)};
+        const PiecewiseCurve cubic = buildOrFail(spec);
+        for (double t : {0.0, 0.25, 0.5, 0.8, 1.0}) {
+            // r' = (1, 2t, 3t²), r'' = (0, 2, 6t), r''' = (0, 0, 6): r' x r'' = (6t², -6t, 2)
+            const double cross2 = 36 * t * t * t * t + 36 * t * t + 4;
+            QVERIFY(std::abs(torsion(cubic, 0, t) - 12.0 / cross2) <= 1e-12 * (12.0 / cross2));
+            const double speed = std::sqrt(1 + 4 * t * t + 9 * t * t * t * t);
+            const double kappa = std::sqrt(cross2) / (speed * speed * speed);
+            QVERIFY(std::abs(curvature(cubic, 0, t) - kappa) <= 1e-12 * kappa);
+            const Vec3 d1(1, 2 * t, 3 * t * t), b(6 * t * t, -6 * t, 2);
+            const Vec3 expected = b.cross(d1).normalized();
+            QVERIFY((principalNormal(cubic, 0, t) - expected).norm() <= 1e-12);
+            QVERIFY(std::abs(principalNormal(cubic, 0, t).dot(d1)) <= 1e-12);  // normal to the tangent
+        }
+    }
+
+    void aHelixHasItsConstantCurvatureAndTorsion()
+    {
+        const double a = 3.0, c = 0.4;
+        CurveSpec helix;
+        helix.kind = CurveKind::Natural;
+        helix.dimension = 3;
+        for (int i = 0; i < 400; ++i) {
+            const double u = i * 0.05;
+            helix.points.push_back(Vec3(a * std::cos(u), a * std::sin(u), c * u));
+        }
+        const PiecewiseCurve curve = buildOrFail(helix);
+        const double kappa = a / (a * a + c * c), tau = c / (a * a + c * c);
+        // away from the free ends, the interpolant's torsion is within O(h²) of the helix's
+        for (int s = 100; s < 300; s += 17)
+            for (double t : {0.0, 0.5}) {
+                QVERIFY2(std::abs(torsion(curve, s, t) - tau) <= 5e-3 * tau,
+                         qPrintable(QString("segment %1: %2 vs %3").arg(s).arg(torsion(curve, s, t), 0, 'g', 12).arg(tau, 0, 'g', 12)));
+                QVERIFY2(std::abs(curvature(curve, s, t) - kappa) <= 1e-3 * kappa,  // h² = 2.5e-3
+                         qPrintable(QString("segment %1 t %4: %2 vs %3").arg(s).arg(curvature(curve, s, t), 0, 'g', 12).arg(kappa, 0, 'g', 12).arg(t)));
+                // the normal points to the axis: horizontal, towards (0, 0, z)
+                const Vec3 p = curve.point(s, t), n = principalNormal(curve, s, t);
+                QVERIFY((n - Vec3(-p.x(), -p.y(), 0).normalized()).norm() <= 1e-3);
+            }
+        // the left-handed mirror image has the opposite torsion
+        CurveSpec mirrored = helix;
+        for (Vec3& p : mirrored.points)
+            p.z() = -p.z();
+        QVERIFY(torsion(buildOrFail(mirrored), 200, 0.5) < 0);
+        const CurvatureExtremes e = curvatureExtremes(curve);
+        QVERIFY(e.maxCurvature >= kappa && e.maxTorsion >= tau);  // the free ends bend more
+    }
+
+    void planeCurvesAndLinesHaveNoTorsion()
+    {
+        const PiecewiseCurve plane = buildOrFail(circle(36, 5.0));
+        QCOMPARE(torsion(plane, 3, 0.3), 0.0);
+        QCOMPARE(curvatureExtremes(plane).maxTorsion, 0.0);
+        QVERIFY(std::abs(curvatureExtremes(plane).maxCurvature - 0.2) <= 1e-3);
+        CurveSpec line;
+        line.kind = CurveKind::CatmullRom;
+        line.dimension = 3;
+        line.points = {Vec3(0, 0, 0), Vec3(1, 1, 1), Vec3(2, 2, 2), Vec3(3, 3, 3)};
+        const PiecewiseCurve straight = buildOrFail(line);
+        QCOMPARE(torsion(straight, 1, 0.5), 0.0);
+        QCOMPARE(principalNormal(straight, 1, 0.5), Vec3(0, 0, 0));
+        const CurvatureExtremes none = curvatureExtremes(straight);
+        QCOMPARE(none.maxCurvature, 0.0);
+        QCOMPARE(none.maxTorsion, 0.0);
     }
 
     void curvatureAtACuspIsZeroNotNan()
