@@ -76,7 +76,13 @@ MainWindow::MainWindow(QWidget* parent)
     connect(&m_document, &model::Document::curveRemoved, this, &MainWindow::updateActions);
     connect(m_scene, &view::CurveScene::cursorMoved, this, [this](const QPointF& p) {
         const QString unit = model::unitsName(m_document.project().units);
-        m_position->setText(tr("x %1  y %2 %3").arg(p.x(), 0, 'f', 3).arg(p.y(), 0, 'f', 3).arg(unit));
+        const view::Projection& seen = m_scene->projection();  // the axes this view shows
+        m_position->setText(tr("%1 %2  %3 %4 %5")
+                                .arg(view::Projection::axisName(seen.horizontal()))
+                                .arg(p.x(), 0, 'f', 3)
+                                .arg(view::Projection::axisName(seen.vertical()))
+                                .arg(p.y(), 0, 'f', 3)
+                                .arg(unit));
     });
     connect(m_view, &view::CurveView::zoomChanged, this, [this](double percent) {
         m_zoom->setText(tr("Zoom %1%").arg(percent, 0, 'g', 4));

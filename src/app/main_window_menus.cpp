@@ -115,6 +115,13 @@ void MainWindow::connectActions()
     connect(ui.actionControlPolygon, &QAction::toggled, m_scene, &view::CurveScene::setShowControlPolygon);
     connect(ui.actionCurvatureComb, &QAction::toggled, m_scene, &view::CurveScene::setShowComb);
     connectCombScale();
+    auto* planes = new QActionGroup(this);  // one view plane at a time
+    const std::pair<QAction*, view::Plane> planeActions[] = {
+        {ui.actionViewTop, view::Plane::Top}, {ui.actionViewFront, view::Plane::Front}, {ui.actionViewRight, view::Plane::Right}};
+    for (const auto& [a, plane] : planeActions) {
+        planes->addAction(a);
+        connect(a, &QAction::triggered, this, [this, plane = plane] { m_scene->setPlane(plane); });
+    }
     auto* tools = new QActionGroup(this);
     tools->addAction(ui.actionSelectTool);
     tools->addAction(ui.actionAddTool);

@@ -79,10 +79,11 @@ struct CurvePosition {
     Vec3 point = Vec3::Zero();
 };
 // The point of the curve nearest to `query`: per segment, 9 samples refined by Newton's method on
-// (P - q) . P' = 0, segments pruned by their control hull. With `inPlane`, distances are measured
-// in x and y only (a 3-D curve seen from above, as the canvas shows it). Empty curve: nothing.
+// (P - q) . P' = 0, segments pruned by their control hull. With an `ignoredAxis` (0, 1 or 2),
+// distances leave that coordinate out: a 3-D curve as a view shows it (2 from the top, 1 from
+// the front, 0 from the right). Empty curve: nothing.
 [[nodiscard]] std::optional<CurvePosition> nearestPoint(const PiecewiseCurve& curve, const Vec3& query,
-                                                        bool inPlane = false);
+                                                        int ignoredAxis = -1);
 
 // A polyline within `tolerance` of the drawn pieces (adaptive halving until both controls lie
 // within tolerance of the chord), from the first point to the last.

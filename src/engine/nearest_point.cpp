@@ -24,7 +24,7 @@ double hullDistance(std::span<const CubicBezier> pieces, const Vec3& q, const Ve
     return outside.cwiseProduct(mask).norm();
 }
 
-// Newton's method on f(t) = (P(t) - q) . P'(t), kept inside [0, 1]; `mask` drops z when in plane.
+// Newton's method on f(t) = (P(t) - q) . P'(t), kept inside [0, 1]; `mask` drops the ignored axis.
 double refine(const PiecewiseCurve& c, int segment, const Vec3& q, double t, const Vec3& mask)
 {
     for (int i = 0; i < newtonSteps; ++i) {
@@ -52,9 +52,11 @@ void consider(const PiecewiseCurve& c, int segment, const Vec3& q, double t, con
 
 }  // namespace
 
-std::optional<CurvePosition> nearestPoint(const PiecewiseCurve& curve, const Vec3& query, bool inPlane)
+std::optional<CurvePosition> nearestPoint(const PiecewiseCurve& curve, const Vec3& query, int ignoredAxis)
 {
-    const Vec3 mask(1.0, 1.0, inPlane ? 0.0 : 1.0);
+    Vec3 mask = Vec3::Ones();
+    if (ignoredAxis >= 0 && ignoredAxis < 3)
+        mask[ignoredAxis] = 0.0;
     const int segments = curve.segmentCount();
     if (segments == 0 || !query.allFinite())
         return std::nullopt;

@@ -3,10 +3,13 @@
 // length curvature x scale, spaced evenly on screen (about `spacingPixels` apart at the current
 // zoom, however long or short the segments are), and the envelope joining their tips. At each
 // joint both sides are sampled, so a jump in curvature (C1 kinds) shows as a step in the
-// envelope. Curvature is that of the curve as drawn, seen from above (x and y): signed, positive
-// where it turns left; needles point away from the centre of curvature.
+// envelope. Curvature is the true (space) curvature |P' x P''| / |P'|³, along the principal
+// normal, as the view sees it: the needles point away from the centre of curvature, and shorten
+// where the normal leaves the view plane. For a plane curve in its own plane this is the signed
+// curvature along the left normal.
 
 #include "engine/piecewise_curve.h"
+#include "view/scene_coordinates.h"
 
 #include <QPainterPath>
 #include <QPointF>
@@ -17,8 +20,8 @@ namespace curves::view {
 
 struct CombNeedle {
     QPointF base;    // scene coordinates
-    QPointF normal;  // unit, scene coordinates
-    double curvature = 0.0;
+    QPointF normal;  // the principal normal as seen (unit when it lies in the view plane)
+    double curvature = 0.0;  // |kappa|
     [[nodiscard]] QPointF tip(double scale) const { return base - normal * (curvature * scale); }
 };
 
@@ -32,7 +35,8 @@ inline constexpr double combSpacingPixels = 6.0;
 inline constexpr int maxNeedlesPerSegment = 256;  // beyond ~1500 pixels a segment the needles spread apart
 
 // Needles for segments [first, first + count) of `curve`, at `pixel` scene units per pixel.
-[[nodiscard]] CombRun sampleComb(const engine::PiecewiseCurve& curve, int first, int count, double pixel);
+[[nodiscard]] CombRun sampleComb(const engine::PiecewiseCurve& curve, int first, int count, double pixel,
+                                 const Projection& view = topView);
 
 // The needles and the envelope as one path, at `scale` (needle length per unit curvature).
 [[nodiscard]] QPainterPath combPath(const CombRun& run, double scale);

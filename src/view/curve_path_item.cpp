@@ -26,7 +26,8 @@ QRectF CurvePathItem::Chunk::extent() const
     return bounds.united(combPath.controlPointRect());
 }
 
-CurvePathItem::CurvePathItem(const model::Document& document, model::CurveId id) : m_document(document), m_id(id)
+CurvePathItem::CurvePathItem(const model::Document& document, model::CurveId id, const Projection& view)
+    : m_document(document), m_id(id), m_view(&view)
 {
     setFlag(ItemUsesExtendedStyleOption);
     refresh();
@@ -120,7 +121,7 @@ void CurvePathItem::buildChunk(std::size_t chunk)
     k.segments = last - first;
     const std::span<const engine::CubicBezier> all(c.bezier());
     const std::span<const engine::CubicBezier> first0 = c.segmentPieces(first), last1 = c.segmentPieces(last - 1);
-    k.bounds = sceneRect(engine::controlBox(all.subspan(std::size_t(first0.data() - all.data()),
+    k.bounds = m_view->sceneRect(engine::controlBox(all.subspan(std::size_t(first0.data() - all.data()),
                                                          std::size_t(last1.data() + last1.size() - first0.data()))));
     updateDetail(k, first);
     if (k.detail.isEmpty())
@@ -136,8 +137,8 @@ void CurvePathItem::buildPath(Chunk& chunk, int firstSegment) const
     for (int s = firstSegment; s < firstSegment + chunk.segments; ++s)
         for (const engine::CubicBezier& z : c.segmentPieces(s)) {
             if (path.isEmpty())
-                path.moveTo(toScene(z.p0));
-            path.cubicTo(toScene(z.c1), toScene(z.c2), toScene(z.p3));
+                path.moveTo(m_view->toScene(z.p0));
+            path.cubicTo(m_view->toScene(z.c1), m_view->toScene(z.c2), m_view->toScene(z.p3));
         }
     chunk.path = path;
 }
@@ -151,7 +152,7 @@ void CurvePathItem::updateDetail(Chunk& chunk, int firstSegment) const
         return;
     chunk.detail.reserve(chunk.segments * 2 + 1);
     const double tol = flatnessPixels * m_pixel;
-    auto append = [&chunk](const engine::Vec3& p) { chunk.detail.append(toScene(p)); };
+    auto append = [this, &chunk](const engine::Vec3& p) { chunk.detail.append(m_view->toScene(p)); };
     for (int s = firstSegment; s < firstSegment + chunk.segments; ++s)
         for (const engine::CubicBezier& z : c->segmentPieces(s)) {
             if (chunk.detail.isEmpty())
@@ -162,7 +163,7 @@ void CurvePathItem::updateDetail(Chunk& chunk, int firstSegment) const
 
 void CurvePathItem::sampleCombOf(Chunk& chunk, int firstSegment) const
 {
-    chunk.comb = sampleComb(*curve(), firstSegment, chunk.segments, m_pixel);
+    chunk.comb = sampleComb(*curve(), firstSegment, chunk.segments, m_pixel, *m_view);
     chunk.combPath = combPath(chunk.comb, m_combScale);
 }
 
@@ -173,11 +174,11 @@ void CurvePathItem::buildPolygonChunk(std::size_t chunk)
     const std::size_t first = chunk * pointsPerChunk;
     const std::size_t last = std::min(points.size() - 1, first + pointsPerChunk);
     QPainterPath path;
-    path.moveTo(toScene(points[first]));
+    path.moveTo(m_view->toScene(points[first]));
     for (std::size_t i = first + 1; i <= last; ++i)
-        path.lineTo(toScene(points[i]));
+        path.lineTo(m_view->toScene(points[i]));
     if (data->spec.closed && last == points.size() - 1 && points.size() > 2)
-        path.lineTo(toScene(points.front()));
+        path.lineTo(m_view->toScene(points.front()));
     m_polygon[chunk] = {path, path.controlPointRect()};
 }
 

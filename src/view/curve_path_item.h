@@ -20,7 +20,8 @@ namespace curves::view {
 
 class CurvePathItem final : public QGraphicsItem {
 public:
-    CurvePathItem(const model::Document& document, model::CurveId id);
+    // `view` (the scene's) says which plane the curve is seen in; it outlives the item.
+    CurvePathItem(const model::Document& document, model::CurveId id, const Projection& view = topView);
 
     [[nodiscard]] model::CurveId curveId() const noexcept { return m_id; }
     enum { Type = CurvePathItemType };  // what qgraphicsitem_cast compares
@@ -76,6 +77,7 @@ private:
 
     const model::Document& m_document;
     model::CurveId m_id;
+    const Projection* m_view;
     std::vector<Chunk> m_chunks;
     std::vector<PolygonChunk> m_polygon;  // control polygon (also the unsolvable curve's stand-in)
     QRectF m_bounds;

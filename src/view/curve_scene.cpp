@@ -15,12 +15,22 @@
 
 namespace curves::view {
 
+QString planeName(Plane plane)
+{
+    switch (plane) {
+    case Plane::Top: return CurveScene::tr("Top");
+    case Plane::Front: return CurveScene::tr("Front");
+    case Plane::Right: return CurveScene::tr("Right");
+    }
+    return {};
+}
+
 CurveScene::CurveScene(const model::Document& document, model::Editor& editor, model::Selection& selection,
                        QObject* parent)
     : QGraphicsScene(parent), m_document(document), m_editor(editor), m_selection(selection)
 {
     setItemIndexMethod(QGraphicsScene::NoIndex);  // few, large items that move often
-    m_handles = new HandlesItem(document, selection);
+    m_handles = new HandlesItem(document, selection, m_projection);
     QGraphicsScene::addItem(m_handles);
     using model::Document;
     // a drag ends before its curve or document goes (so it can still put its points back)
@@ -109,7 +119,7 @@ CurvePathItem* CurveScene::itemOf(model::CurveId id) const
 
 void CurveScene::addItem(model::CurveId id)
 {
-    auto* item = new CurvePathItem(m_document, id);
+    auto* item = new CurvePathItem(m_document, id, m_projection);
     item->setShowControlPolygon(m_showPolygon);
     item->setCombScale(m_combScale);
     item->setShowComb(m_showComb);
@@ -226,7 +236,7 @@ std::optional<HandleRef> CurveScene::handleAt(const QPointF& scenePos) const
 std::optional<CurveScene::CurveHit> CurveScene::curveAt(const QPointF& scenePos) const
 {
     const double reach = HandlesItem::hitPixels * m_pixel;
-    const engine::Vec3 query = fromScene(scenePos);
+    const engine::Vec3 query = m_projection.fromScene(scenePos);
     for (int row = m_document.curveCount() - 1; row >= 0; --row) {  // topmost first
         const model::CurveData& c = m_document.curveAt(row);
         const engine::PiecewiseCurve* curve = m_document.solved(c.id);
@@ -234,10 +244,10 @@ std::optional<CurveScene::CurveHit> CurveScene::curveAt(const QPointF& scenePos)
         if (!c.visible || !curve || it == m_items.end() ||
             !it->second->boundingRect().adjusted(-reach, -reach, reach, reach).contains(scenePos))
             continue;
-        const auto nearest = engine::nearestPoint(*curve, query, true);  // 3-D curves are hit from above
+        const auto nearest = engine::nearestPoint(*curve, query, m_projection.depth());  // as the view sees it
         if (!nearest)
             continue;
-        const QPointF onCurve = toScene(nearest->point);
+        const QPointF onCurve = m_projection.toScene(nearest->point);
         if (std::hypot(onCurve.x() - scenePos.x(), onCurve.y() - scenePos.y()) <= reach + c.style.width / 2)
             return CurveHit{c.id, nearest->segment, nearest->t};
     }
@@ -299,18 +309,53 @@ void CurveScene::dragTo(const QPointF& pos, Qt::KeyboardModifiers modifiers)
     const std::vector<engine::Vec3>& starts = live->starts();
     if (m_drag.handle.kind == HandleRef::Kind::Tangent) {
         const engine::Vec3& p = c->spec.points[std::size_t(m_drag.handle.index)];
-        const QPointF knob = snapped(HandlesItem::tangentKnob(p, starts.front()) + (pos - m_drag.pressPos), modifiers);
-        live->moveTo({3.0 * (fromScene(knob, p.z() + starts.front().z() / 3.0) - p)});
+        const QPointF knob = snapped(HandlesItem::tangentKnob(p, starts.front(), m_projection) + (pos - m_drag.pressPos), modifiers);
+        // the knob keeps its depth: the tangent's depth component is unchanged
+        live->moveTo({keepPlanar(*c, 3.0 * (m_projection.fromScene(knob, p + starts.front() / 3.0) - p))});
         return;
     }
     // the grabbed point snaps; the others keep their offsets to it
-    const QPointF grabbed = toScene(starts.front());
+    const QPointF grabbed = m_projection.toScene(starts.front());
     const QPointF delta = snapped(grabbed + (pos - m_drag.pressPos), modifiers) - grabbed;
     std::vector<engine::Vec3> to;
     to.reserve(starts.size());
     for (const engine::Vec3& start : starts)
-        to.push_back(fromScene(toScene(start) + delta, start.z()));
+        to.push_back(keepPlanar(*c, m_projection.fromScene(m_projection.toScene(start) + delta, start)));
     live->moveTo(std::move(to));
+}
+
+engine::Vec3 CurveScene::keepPlanar(const model::CurveData& curve, engine::Vec3 p)
+{
+    if (curve.spec.dimension == 2 && p.z() != 0.0) {
+        p.z() = 0.0;  // until such a drag makes the curve 3-D: Shape > 3-D first
+        emit message(tr("%1 is a plane curve: make it 3-D (Shape ▸ 3-D) to move its points in z").arg(curve.name));
+    }
+    return p;
+}
+
+engine::Vec3 CurveScene::placedAt(const model::CurveData& curve, const QPointF& at)
+{
+    // at the depth of the curve's point nearest to the click, as the view sees it
+    engine::Vec3 p = m_projection.fromScene(at);
+    double best = std::numeric_limits<double>::infinity();
+    for (const engine::Vec3& q : curve.spec.points) {
+        const QPointF d = m_projection.toScene(q) - at;
+        if (const double d2 = d.x() * d.x() + d.y() * d.y(); d2 < best) {
+            best = d2;
+            p[m_projection.depth()] = q[m_projection.depth()];
+        }
+    }
+    return keepPlanar(curve, p);
+}
+
+void CurveScene::setPlane(Plane plane)
+{
+    if (plane == m_projection.plane)
+        return;
+    cancelGesture();
+    m_projection.plane = plane;
+    rebuildItems();
+    emit planeChanged(plane);
 }
 
 void CurveScene::endDrag(bool commit)
@@ -336,11 +381,11 @@ void CurveScene::addPointAt(const QPointF& pos, Qt::KeyboardModifiers modifiers)
     const QPointF at = snapped(pos, modifiers);
     const model::CurveData* c = m_document.curve(m_selection.currentCurve());
     if (c && !c->locked) {
-        m_editor.appendPoint(c->id, fromScene(at));
+        m_editor.appendPoint(c->id, placedAt(*c, at));
         m_selection.selectPoints({int(m_document.curve(c->id)->spec.points.size()) - 1});
         return;
     }
-    const model::CurveId id = m_editor.addCurve(m_newCurveKind, {fromScene(at)});
+    const model::CurveId id = m_editor.addCurve(m_newCurveKind, {m_projection.fromScene(at)});
     m_selection.setCurrentCurve(id);
     m_selection.selectPoints({0});
 }
@@ -393,8 +438,7 @@ void CurveScene::mousePressEvent(QGraphicsSceneMouseEvent* event)
 void CurveScene::mouseMoveEvent(QGraphicsSceneMouseEvent* event)
 {
     const QPointF pos = event->scenePos();
-    const engine::Vec3 at = fromScene(pos);
-    emit cursorMoved(QPointF(at.x(), at.y()));
+    emit cursorMoved(QPointF(pos.x(), -pos.y()));
     if (m_drag.active && m_drag.band) {
         m_drag.bandItem->setRect(QRectF(m_drag.pressPos, pos).normalized());
     } else if (m_drag.active && (event->buttons() & Qt::LeftButton)) {
@@ -445,9 +489,13 @@ void CurveScene::nudgeSelection(double dx, double dy)
     const model::CurveData* c = m_document.curve(m_selection.currentCurve());
     if (!c || m_selection.points().empty())
         return;
+    // right and up as the view shows them
+    engine::Vec3 step = engine::Vec3::Zero();
+    step[m_projection.horizontal()] = dx;
+    step[m_projection.vertical()] = dy;
     std::vector<engine::Vec3> to;
     for (int i : m_selection.points())
-        to.push_back(c->spec.points[std::size_t(i)] + engine::Vec3(dx, dy, 0));
+        to.push_back(keepPlanar(*c, c->spec.points[std::size_t(i)] + step));
     m_editor.movePoints(c->id, m_selection.points(), std::move(to));
 }
 

@@ -69,8 +69,13 @@ public:
     void nudgeSelection(double dx, double dy);
     void cancelGesture();
 
+    // The view plane (View > Top, Front, Right): every item is rebuilt as seen from there.
+    void setPlane(Plane plane);
+    [[nodiscard]] const Projection& projection() const noexcept { return m_projection; }
+
 signals:
-    void cursorMoved(const QPointF& documentPos);
+    void cursorMoved(const QPointF& inPlane);  // the two document coordinates the view shows
+    void planeChanged(curves::view::Plane plane);
     void message(const QString& text);  // for the status bar: why something did not happen
     void combScaleChanged(double scale, bool automatic);
     void contextMenuWanted(const QPoint& screenPos, curves::model::CurveId curve, int pointIndex, int segment, double t);
@@ -108,8 +113,13 @@ private:
     void dragTo(const QPointF& pos, Qt::KeyboardModifiers modifiers);
     void endDrag(bool commit);  // release (commit) or Escape, a tool change, a new document
     void addPointAt(const QPointF& pos, Qt::KeyboardModifiers modifiers);
+    // A moved point of a plane curve stays in its plane (z = 0), with a word why.
+    [[nodiscard]] engine::Vec3 keepPlanar(const model::CurveData& curve, engine::Vec3 p);
+    // Where the Add tool puts a point clicked at `at` on `curve`: at its nearest point's depth.
+    [[nodiscard]] engine::Vec3 placedAt(const model::CurveData& curve, const QPointF& at);
     void finishBand(const QPointF& pos);
 
+    Projection m_projection;  // before the items, which keep a pointer to it
     const model::Document& m_document;
     model::Editor& m_editor;
     model::Selection& m_selection;

@@ -47,6 +47,11 @@ CurveView::CurveView(CurveScene* scene, QWidget* parent) : QGraphicsView(scene, 
     setFocusPolicy(Qt::StrongFocus);
     setBackgroundBrush(Qt::white);
     setCacheMode(QGraphicsView::CacheNone);
+    // another plane: the name in the corner, and what is in view, change
+    connect(scene, &CurveScene::planeChanged, this, [this] {
+        viewport()->update();
+        zoomToFit();
+    });
     updateSceneRect();
     zoomChangedInternally();
 }
@@ -296,6 +301,7 @@ void CurveView::scrollContentsBy(int dx, int dy)
 
 void CurveView::drawForeground(QPainter* painter, const QRectF& rect)
 {
+    drawViewName(painter);
     if (!m_showGrid)
         return;
     // labels of the major lines, drawn in screen space so they keep their size; a label whose
@@ -318,6 +324,21 @@ void CurveView::drawForeground(QPainter* painter, const QRectF& rect)
         const QString text = label(-y, major);
         painter->drawText(QPoint(4, p.y() - 3), text);
     }
+    painter->restore();
+}
+
+void CurveView::drawViewName(QPainter* painter) const
+{
+    // which view this is and which axes it shows, in the top right corner: "Front   x →  z ↑"
+    const Projection& view = m_scene->projection();
+    const QString text = tr("%1   %2 →  %3 ↑").arg(planeName(view.plane), Projection::axisName(view.horizontal()),
+                                                   Projection::axisName(view.vertical()));
+    painter->save();
+    painter->resetTransform();
+    painter->setFont(labelFont());
+    painter->setPen(QColor(90, 90, 110));
+    const QRect corner = viewport()->rect().adjusted(0, 4, -8, 0);
+    painter->drawText(corner, Qt::AlignTop | Qt::AlignRight, text);
     painter->restore();
 }
 

@@ -53,6 +53,7 @@ protected:
     void scrollContentsBy(int dx, int dy) override;
 
 private:
+    void drawViewName(QPainter* painter) const;
     void applyZoom(double pixelsPerUnit, const QPointF& keepScenePoint, const QPoint& atViewport);
     void zoomChangedInternally();
     void updateSceneRect();

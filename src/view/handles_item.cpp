@@ -25,8 +25,8 @@ bool isBezierControl(const engine::CurveSpec& spec, std::size_t i)
 
 }  // namespace
 
-HandlesItem::HandlesItem(const model::Document& document, const model::Selection& selection)
-    : m_document(document), m_selection(selection)
+HandlesItem::HandlesItem(const model::Document& document, const model::Selection& selection, const Projection& view)
+    : m_document(document), m_selection(selection), m_view(&view)
 {
     setFlag(ItemUsesExtendedStyleOption);
     setZValue(1e6);  // above every curve
@@ -37,9 +37,9 @@ const model::CurveData* HandlesItem::data() const
     return m_document.curve(m_curve);
 }
 
-QPointF HandlesItem::tangentKnob(const engine::Vec3& point, const engine::Vec3& tangent)
+QPointF HandlesItem::tangentKnob(const engine::Vec3& point, const engine::Vec3& tangent, const Projection& view)
 {
-    return toScene(point + tangent / 3.0);
+    return view.toScene(point + tangent / 3.0);
 }
 
 void HandlesItem::setCurve(model::CurveId id)
@@ -77,8 +77,8 @@ void HandlesItem::cache(std::size_t first, std::size_t last)
     const auto& points = c->spec.points;
     const bool hermite = c->spec.kind == CurveKind::Hermite;
     for (std::size_t i = first; i <= last && i < points.size(); ++i) {
-        m_points[i] = toScene(points[i]);
-        m_knobs[i] = hermite && i < c->spec.tangents.size() ? tangentKnob(points[i], c->spec.tangents[i]) : m_points[i];
+        m_points[i] = m_view->toScene(points[i]);
+        m_knobs[i] = hermite && i < c->spec.tangents.size() ? tangentKnob(points[i], c->spec.tangents[i], *m_view) : m_points[i];
     }
 }
 
@@ -97,7 +97,7 @@ void HandlesItem::refresh()
             for (std::size_t i = 0; i < n && i < spec.tangents.size(); ++i)
                 box.include(engine::Vec3(spec.points[i] + spec.tangents[i] / 3.0));
         const double pad = 2 * hitPixels * m_pixel;
-        r = sceneRect(box).adjusted(-pad, -pad, pad, pad);
+        r = m_view->sceneRect(box).adjusted(-pad, -pad, pad, pad);
     }
     if (r != m_bounds) {
         prepareGeometryChange();
@@ -152,10 +152,10 @@ std::optional<HandleRef> HandlesItem::handleAt(const QPointF& scenePos) const
     };
     const auto& points = c->spec.points;
     for (std::size_t i = 0; i < points.size(); ++i)
-        consider(toScene(points[i]), {HandleRef::Kind::Point, int(i)});
+        consider(m_view->toScene(points[i]), {HandleRef::Kind::Point, int(i)});
     if (c->spec.kind == CurveKind::Hermite)
         for (std::size_t i = 0; i < c->spec.tangents.size() && i < points.size(); ++i)
-            consider(tangentKnob(points[i], c->spec.tangents[i]), {HandleRef::Kind::Tangent, int(i)});
+            consider(tangentKnob(points[i], c->spec.tangents[i], *m_view), {HandleRef::Kind::Tangent, int(i)});
     return found;
 }
 
@@ -167,7 +167,7 @@ std::vector<int> HandlesItem::pointsIn(const QRectF& sceneRect) const
         return inside;
     const QRectF r = sceneRect.normalized();
     for (std::size_t i = 0; i < c->spec.points.size(); ++i)
-        if (r.contains(toScene(c->spec.points[i])))
+        if (r.contains(m_view->toScene(c->spec.points[i])))
             inside.push_back(int(i));
     return inside;
 }
@@ -186,12 +186,12 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
     const QRectF view = painter->worldTransform().inverted().mapRect(QRectF(0, 0, painter->device()->width(), painter->device()->height()));
     int inView = 0;
     for (std::size_t i = 0; i < points.size() && inView <= denseThreshold; ++i)
-        inView += view.contains(toScene(points[i])) ? 1 : 0;
+        inView += view.contains(m_view->toScene(points[i])) ? 1 : 0;
     if (inView > denseThreshold)
         return;  // too dense to see or grab: they appear as the zoom makes them usable
     std::vector<int> visible;
     for (std::size_t i = 0; i < points.size(); ++i)
-        if (exposed.contains(toScene(points[i])))
+        if (exposed.contains(m_view->toScene(points[i])))
             visible.push_back(int(i));
     painter->setRenderHint(QPainter::Antialiasing);
     // every pen here is cosmetic (its width in pixels): handles have a screen size, and cosmetic
@@ -208,17 +208,17 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
         for (int i : visible)
             if (i % 3 != 0) {
                 const int anchor = i % 3 == 1 ? i - 1 : (i + 1) % int(points.size());
-                painter->drawLine(toScene(points[std::size_t(i)]), toScene(points[std::size_t(anchor)]));
+                painter->drawLine(m_view->toScene(points[std::size_t(i)]), m_view->toScene(points[std::size_t(anchor)]));
             }
     } else if (spec.kind == CurveKind::Hermite) {
         for (int i : visible)
             if (std::size_t(i) < spec.tangents.size())
-                painter->drawLine(toScene(points[std::size_t(i)]), tangentKnob(points[std::size_t(i)], spec.tangents[std::size_t(i)]));
+                painter->drawLine(m_view->toScene(points[std::size_t(i)]), tangentKnob(points[std::size_t(i)], spec.tangents[std::size_t(i)], *m_view));
     }
     const double r = markerPixels * pixel;
     const bool editable = !c->locked;
     for (int i : visible) {
-        const QPointF q = toScene(points[std::size_t(i)]);
+        const QPointF q = m_view->toScene(points[std::size_t(i)]);
         const bool selected = m_selection.isSelected(i);
         const bool hovered = m_hovered && m_hovered->kind == HandleRef::Kind::Point && m_hovered->index == i;
         const double size = hovered ? r * 1.35 : r;
@@ -233,7 +233,7 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
             painter->setPen(pen(knobHovered ? hoverColor : controlColor, 1.2));
             painter->setBrush(QColor(255, 255, 255));
             const double k = knobHovered ? r * 1.2 : r * 0.85;
-            painter->drawEllipse(tangentKnob(points[std::size_t(i)], spec.tangents[std::size_t(i)]), k, k);
+            painter->drawEllipse(tangentKnob(points[std::size_t(i)], spec.tangents[std::size_t(i)], *m_view), k, k);
         }
     }
 }

@@ -23,7 +23,8 @@ struct HandleRef {
 
 class HandlesItem final : public QGraphicsItem {
 public:
-    HandlesItem(const model::Document& document, const model::Selection& selection);
+    // `view` (the scene's) says which plane the handles are seen in; it outlives the item.
+    HandlesItem(const model::Document& document, const model::Selection& selection, const Projection& view = topView);
 
     enum { Type = HandlesItemType };  // what qgraphicsitem_cast compares
     [[nodiscard]] int type() const override { return Type; }
@@ -38,8 +39,8 @@ public:
     [[nodiscard]] std::optional<HandleRef> handleAt(const QPointF& scenePos) const;
     // Points inside a scene rectangle (rubber band).
     [[nodiscard]] std::vector<int> pointsIn(const QRectF& sceneRect) const;
-    // Where a Hermite tangent's knob sits: p + m / 3 (the matching Bézier control point).
-    [[nodiscard]] static QPointF tangentKnob(const engine::Vec3& point, const engine::Vec3& tangent);
+    // Where a Hermite tangent's knob sits: p + m / 3 (the matching Bézier control point), as seen.
+    [[nodiscard]] static QPointF tangentKnob(const engine::Vec3& point, const engine::Vec3& tangent, const Projection& view = topView);
 
     [[nodiscard]] QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
@@ -57,6 +58,7 @@ private:
 
     const model::Document& m_document;
     const model::Selection& m_selection;
+    const Projection* m_view;
     model::CurveId m_curve;
     QRectF m_bounds;
     double m_pixel = 1.0;

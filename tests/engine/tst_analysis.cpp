@@ -270,11 +270,16 @@ private slots:
         spec.dimension = 3;
         spec.points = {Vec3(0, 0, 50), Vec3(10, 0, 50)};
         const PiecewiseCurve curve = buildOrFail(spec);
-        const auto above = nearestPoint(curve, Vec3(4, 1, 0), true);
+        const auto above = nearestPoint(curve, Vec3(4, 1, 0), 2);
         QVERIFY(above);
         QVERIFY(std::abs(above->distance - 1.0) < 1e-9);
         QVERIFY(std::abs(above->point.x() - 4.0) < 1e-9);
         QVERIFY(std::abs(nearestPoint(curve, Vec3(4, 1, 0))->distance - std::hypot(1.0, 50.0)) < 1e-9);
+        // from the front (y left out) the line is 50 - 3 away from (4, 1, 3); from the right (x left
+        // out) every point of it is at the same distance, sqrt(1 + 47²)
+        QVERIFY(std::abs(nearestPoint(curve, Vec3(4, 1, 3), 1)->distance - 47.0) < 1e-9);
+        QVERIFY(std::abs(nearestPoint(curve, Vec3(4, 1, 3), 1)->point.x() - 4.0) < 1e-9);
+        QVERIFY(std::abs(nearestPoint(curve, Vec3(4, 1, 3), 0)->distance - std::hypot(1.0, 47.0)) < 1e-9);
     }
 
     void flattenedPolylineStaysWithinTolerance()

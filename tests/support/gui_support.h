@@ -3,6 +3,7 @@
 // answering a modal message box, and the window's bundled example files.
 
 #include "app/main_window.h"
+#include "view/curve_scene.h"
 #include "view/curve_view.h"
 #include "view/scene_coordinates.h"
 
@@ -22,7 +23,7 @@ inline const QString examplesDir = QStringLiteral(CURVES_SOURCE_DIR "/resources/
 
 inline QPoint toViewport(app::MainWindow& w, const engine::Vec3& p)
 {
-    return w.canvas()->mapFromScene(view::toScene(p));
+    return w.canvas()->mapFromScene(w.scene()->projection().toScene(p));
 }
 
 inline void send(QWidget* target, QEvent::Type type, const QPoint& pos, Qt::MouseButton button,

@@ -19,7 +19,7 @@ private:
     std::unique_ptr<curves::test::Canvas> canvas;
 
     QWidget* viewport() const { return canvas->view->viewport(); }
-    QPoint at(const Vec3& p) const { return canvas->view->mapFromScene(view::toScene(p)); }
+    QPoint at(const Vec3& p) const { return canvas->view->mapFromScene(canvas->scene->projection().toScene(p)); }
     const model::CurveData& curve(int row) const { return canvas->doc.curveAt(row); }
 
     void mouse(QEvent::Type type, const QPoint& pos, Qt::MouseButtons buttons)

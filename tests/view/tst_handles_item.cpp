@@ -58,15 +58,15 @@ private slots:
         view::HandlesItem item(doc, selection);
         item.setCurve(doc.curveAt(0).id);
         item.setPixelSize(0.1);  // ten pixels a unit
-        const auto near = item.handleAt(view::toScene(Vec3(10.3, 0.2, 0)));
+        const auto near = item.handleAt(view::topView.toScene(Vec3(10.3, 0.2, 0)));
         QVERIFY(near && near->kind == view::HandleRef::Kind::Point && near->index == 1);
-        QVERIFY(!item.handleAt(view::toScene(Vec3(15, 0, 0))));
+        QVERIFY(!item.handleAt(view::topView.toScene(Vec3(15, 0, 0))));
         // point 0's knob at p + m/3 = (0.1, 0) covers the point itself: the knob wins
-        const auto knob = item.handleAt(view::toScene(Vec3(0.1, 0, 0)));
+        const auto knob = item.handleAt(view::topView.toScene(Vec3(0.1, 0, 0)));
         QVERIFY(knob && knob->kind == view::HandleRef::Kind::Tangent && knob->index == 0);
-        const auto far = item.handleAt(view::toScene(Vec3(10, 10, 0)));  // point 1's knob at (10, 10)
+        const auto far = item.handleAt(view::topView.toScene(Vec3(10, 10, 0)));  // point 1's knob at (10, 10)
         QVERIFY(far && far->kind == view::HandleRef::Kind::Tangent && far->index == 1);
-        QCOMPARE(item.pointsIn(QRectF(view::toScene(Vec3(5, 6, 0)), view::toScene(Vec3(25, -1, 0))).normalized()), (std::vector<int>{1, 2}));
+        QCOMPARE(item.pointsIn(QRectF(view::topView.toScene(Vec3(5, 6, 0)), view::topView.toScene(Vec3(25, -1, 0))).normalized()), (std::vector<int>{1, 2}));
     }
 
     void theDensityDecisionDoesNotDependOnTheRepaintedArea()

@@ -1,0 +1,161 @@
+// The Top, Front and Right views (View menu, Ctrl+1..3): a drag moves a point, a Bézier control
+// point or a Hermite tangent in the view's plane only, the third coordinate kept bit for bit; the
+// Add tool puts a point at the depth of the curve's nearest point; a plane curve stays in its
+// plane; the status bar and the corner name the axes shown.
+
+#include "support/gui_support.h"
+
+#include "view/curve_scene.h"
+
+#include <QLabel>
+#include <QRegularExpression>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTest>
+
+using namespace curves;
+using engine::CurveKind;
+using engine::Vec3;
+
+namespace {
+
+QAction* action(app::MainWindow& w, const char* name)
+{
+    return w.findChild<QAction*>(QLatin1String(name));
+}
+
+struct PlaneCase {
+    const char* action;
+    view::Plane plane;
+    int horizontal, vertical, depth;
+};
+constexpr PlaneCase planes[] = {
+    {"actionViewTop", view::Plane::Top, 0, 1, 2},
+    {"actionViewFront", view::Plane::Front, 0, 2, 1},
+    {"actionViewRight", view::Plane::Right, 1, 2, 0},
+};
+
+// A 3-D curve added through the editor, as the user's Add would.
+model::CurveId add3d(app::MainWindow& w, CurveKind kind, std::vector<Vec3> points, std::vector<Vec3> tangents = {})
+{
+    model::CurveData c;
+    c.name = QStringLiteral("space");
+    c.spec.kind = kind;
+    c.spec.dimension = 3;
+    c.spec.points = std::move(points);
+    c.spec.tangents = std::move(tangents);
+    return w.editor().addCurve(std::move(c));
+}
+
+}  // namespace
+
+class ViewPlanesTest : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void aDragMovesPointsAndControlsInTheViewPlaneOnly()
+    {
+        for (const CurveKind kind : {CurveKind::CatmullRom, CurveKind::Bezier})
+            for (const PlaneCase& c : planes) {
+                auto w = test::shownWindow();
+                QVERIFY(w);
+                const std::vector<Vec3> points = kind == CurveKind::Bezier
+                    ? std::vector<Vec3>{{10, 20, 30}, {40, 55, 65}, {70, 20, 10}, {90, 45, 35}}
+                    : std::vector<Vec3>{{10, 20, 30}, {40, 55, 65}, {70, 20, 10}};
+                const auto id = add3d(*w, kind, points);
+                w->selection().setCurrentCurve(id);
+                action(*w, c.action)->trigger();
+                QCOMPARE(w->scene()->projection().plane, c.plane);
+                const Vec3 before = w->document().curve(id)->spec.points[1];
+                const QPoint from = test::toViewport(*w, before);
+                test::drag(w->canvas()->viewport(), from, from + QPoint(40, -30));
+                const Vec3 after = w->document().curve(id)->spec.points[1];
+                QVERIFY2(after[c.horizontal] > before[c.horizontal] && after[c.vertical] > before[c.vertical],
+                         qPrintable(QStringLiteral("%1: (%2, %3, %4)").arg(QLatin1String(c.action)).arg(after.x()).arg(after.y()).arg(after.z())));
+                QCOMPARE(after[c.depth], before[c.depth]);  // bit for bit
+                w->document().undoStack().undo();
+                QCOMPARE(w->document().curve(id)->spec.points[1], before);
+                test::closeWindow(w);
+            }
+    }
+
+    void aTangentDragKeepsItsDepthComponent()
+    {
+        for (const PlaneCase& c : planes) {
+            auto w = test::shownWindow();
+            QVERIFY(w);
+            const Vec3 m(30, 24, 18);
+            const auto id = add3d(*w, CurveKind::Hermite, {{0, 0, 0}, {60, 10, 20}}, {m, m});
+            w->selection().setCurrentCurve(id);
+            action(*w, c.action)->trigger();
+            const Vec3 p0 = w->document().curve(id)->spec.points[0];
+            const QPoint knob = w->canvas()->mapFromScene(view::HandlesItem::tangentKnob(p0, m, w->scene()->projection()));
+            test::drag(w->canvas()->viewport(), knob, knob + QPoint(25, 20));
+            const Vec3 after = w->document().curve(id)->spec.tangents[0];
+            QVERIFY2(after != m, c.action);
+            QCOMPARE(after[c.depth], m[c.depth]);
+            test::closeWindow(w);
+        }
+    }
+
+    void theAddToolPlacesPointsAtTheNearestPointsDepth()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto id = add3d(*w, CurveKind::CatmullRom, {{0, 5, 0}, {50, 25, 40}, {100, 45, 80}});
+        w->selection().setCurrentCurve(id);
+        action(*w, "actionViewFront")->trigger();
+        action(*w, "actionAddTool")->trigger();
+        // click near the last point, seen from the front: the new point takes its y (45)
+        const QPoint near = test::toViewport(*w, Vec3(100, 0, 80)) + QPoint(30, -10);
+        test::send(w->canvas()->viewport(), QEvent::MouseButtonPress, near, Qt::LeftButton, Qt::LeftButton);
+        test::send(w->canvas()->viewport(), QEvent::MouseButtonRelease, near, Qt::LeftButton, Qt::NoButton);
+        const auto& pts = w->document().curve(id)->spec.points;
+        QCOMPARE(pts.size(), std::size_t(4));
+        QCOMPARE(pts.back().y(), 45.0);
+        QVERIFY(pts.back().x() > 100 && pts.back().z() > 80);
+        test::closeWindow(w);
+    }
+
+    void aPlaneCurveStaysInItsPlaneWithAWordWhy()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto id = w->editor().addCurve(CurveKind::CatmullRom, {{0, 0, 0}, {50, 30, 0}, {100, 0, 0}});
+        w->selection().setCurrentCurve(id);
+        action(*w, "actionViewFront")->trigger();
+        const QPoint from = test::toViewport(*w, Vec3(50, 30, 0));
+        test::drag(w->canvas()->viewport(), from, from + QPoint(40, -30));
+        const Vec3 after = w->document().curve(id)->spec.points[1];
+        QVERIFY(after.x() > 50);
+        QCOMPARE(after.y(), 30.0);
+        QCOMPARE(after.z(), 0.0);
+        QCOMPARE(w->document().curve(id)->spec.dimension, 2);
+        QVERIFY(w->statusBar()->currentMessage().contains(QStringLiteral("plane curve")));
+        test::closeWindow(w);
+    }
+
+    void theStatusBarNamesTheAxesOfTheView()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        w->editor().addCurve(CurveKind::CatmullRom, {{0, 0, 0}, {50, 30, 0}});
+        for (const PlaneCase& c : planes) {
+            QTest::keySequence(w.get(), action(*w, c.action)->shortcut());
+            QCOMPARE(w->scene()->projection().plane, c.plane);
+            test::send(w->canvas()->viewport(), QEvent::MouseMove, QPoint(200, 200), Qt::NoButton, Qt::NoButton);
+            QString shown;
+            for (const QLabel* label : w->statusBar()->findChildren<QLabel*>())
+                shown += label->text() + QLatin1Char('|');
+            QVERIFY2(shown.contains(QRegularExpression(QStringLiteral("(^|\\|)%1 -?[0-9.]+  %2 -?[0-9.]+ mm")
+                                                           .arg(QLatin1Char(char('x' + c.horizontal)))
+                                                           .arg(QLatin1Char(char('x' + c.vertical))))),
+                     qPrintable(shown));
+        }
+        test::closeWindow(w);
+    }
+};
+
+QTEST_MAIN(ViewPlanesTest)
+#include "tst_view_planes.moc"
