@@ -71,16 +71,34 @@ Vec3 principalNormal(const PiecewiseCurve& curve, int segment, double t)
     return n / length;
 }
 
+CurvatureExtremes curvatureExtremes(const PiecewiseCurve& curve, int segment, int samples)
+{
+    CurvatureExtremes e;
+    const int n = std::max(2, samples);
+    double kappa[maxExtremeSamples], tau[maxExtremeSamples];
+    const int count = std::min(n, maxExtremeSamples);
+    for (int j = 0; j < count; ++j) {
+        const double t = double(j) / double(count - 1);
+        kappa[j] = std::abs(curvature(curve, segment, t));
+        tau[j] = std::abs(torsion(curve, segment, t));
+        e.maxCurvature = std::max(e.maxCurvature, kappa[j]);
+    }
+    // torsion grows without bound where the curve straightens (P' x P'' -> 0): it counts only
+    // where the segment bends, at least torsionCurvatureFloor of its largest curvature
+    for (int j = 0; j < count; ++j)
+        if (kappa[j] >= torsionCurvatureFloor * e.maxCurvature)
+            e.maxTorsion = std::max(e.maxTorsion, tau[j]);
+    return e;
+}
+
 CurvatureExtremes curvatureExtremes(const PiecewiseCurve& curve, int samplesPerSegment)
 {
     CurvatureExtremes e;
-    const int n = std::max(2, samplesPerSegment);
-    for (int s = 0; s < curve.segmentCount(); ++s)
-        for (int j = 0; j < n; ++j) {
-            const double t = double(j) / double(n - 1);
-            e.maxCurvature = std::max(e.maxCurvature, std::abs(curvature(curve, s, t)));
-            e.maxTorsion = std::max(e.maxTorsion, std::abs(torsion(curve, s, t)));
-        }
+    for (int s = 0; s < curve.segmentCount(); ++s) {
+        const CurvatureExtremes one = curvatureExtremes(curve, s, samplesPerSegment);
+        e.maxCurvature = std::max(e.maxCurvature, one.maxCurvature);
+        e.maxTorsion = std::max(e.maxTorsion, one.maxTorsion);
+    }
     return e;
 }
 

@@ -27,13 +27,19 @@ namespace curves::engine {
 [[nodiscard]] Vec3 principalNormal(const PiecewiseCurve& curve, int segment, double t);
 
 // The largest |curvature| and |torsion| along the curve, from `samplesPerSegment` parameters per
-// segment, ends included (between samples a cubic's curvature changes smoothly, so 33 samples
-// find the maxima to a few per cent; tests state the bound they check).
+// segment (at most maxExtremeSamples), ends included (between samples a cubic's curvature changes
+// smoothly, so 33 samples find the maxima to a few per cent; tests state the bound they check).
+// Torsion is unbounded where a curve straightens (a natural spline's free ends, inflections), so
+// it is taken only where the segment bends: curvature at least torsionCurvatureFloor of the
+// segment's largest.
+inline constexpr int maxExtremeSamples = 129;
+inline constexpr double torsionCurvatureFloor = 0.25;
 struct CurvatureExtremes {
     double maxCurvature = 0.0;  // of |kappa|
     double maxTorsion = 0.0;    // of |tau|
 };
 [[nodiscard]] CurvatureExtremes curvatureExtremes(const PiecewiseCurve& curve, int samplesPerSegment = 33);
+[[nodiscard]] CurvatureExtremes curvatureExtremes(const PiecewiseCurve& curve, int segment, int samples);
 
 // Arc length of one segment and of the whole curve: adaptive 8-point Gauss-Legendre on |P'(t)|,
 // to 1e-12 relative per segment (so the total is within 1e-9 relative; see tests).

@@ -1,5 +1,7 @@
 #include "engine/curve_measures.h"
 
+#include <algorithm>
+
 namespace curves::engine {
 
 void CurveMeasures::measure(const PiecewiseCurve& curve)
@@ -7,6 +9,7 @@ void CurveMeasures::measure(const PiecewiseCurve& curve)
     const auto n = static_cast<std::size_t>(curve.segmentCount());
     m_lengths.assign(n, 0.0);
     m_boxes.assign(n, Box{});
+    m_segmentExtremes.assign(n, CurvatureExtremes{});
     for (int s = 0; s < curve.segmentCount(); ++s)
         measureSegment(curve, s);
     total();
@@ -28,8 +31,10 @@ void CurveMeasures::clear()
 {
     m_lengths.clear();
     m_boxes.clear();
+    m_segmentExtremes.clear();
     m_length = 0.0;
     m_box = Box{};
+    m_extremes = CurvatureExtremes{};
 }
 
 void CurveMeasures::measureSegment(const PiecewiseCurve& curve, int segment)
@@ -37,6 +42,7 @@ void CurveMeasures::measureSegment(const PiecewiseCurve& curve, int segment)
     const auto s = static_cast<std::size_t>(segment);
     m_lengths[s] = arcLength(curve, segment);
     m_boxes[s] = boundingBox(curve.segmentPieces(segment));
+    m_segmentExtremes[s] = curvatureExtremes(curve, segment, extremeSamples);
 }
 
 void CurveMeasures::total()
@@ -47,6 +53,11 @@ void CurveMeasures::total()
     m_box = Box{};
     for (const Box& b : m_boxes)
         m_box.include(b);
+    m_extremes = CurvatureExtremes{};
+    for (const CurvatureExtremes& e : m_segmentExtremes) {
+        m_extremes.maxCurvature = std::max(m_extremes.maxCurvature, e.maxCurvature);
+        m_extremes.maxTorsion = std::max(m_extremes.maxTorsion, e.maxTorsion);
+    }
 }
 
 }  // namespace curves::engine

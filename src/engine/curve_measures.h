@@ -1,5 +1,5 @@
 #pragma once
-// Arc length and tight bounds of a solved curve, kept per segment so that after a local edit
+// Arc length, tight bounds and the largest curvature and torsion of a solved curve, kept per segment so that after a local edit
 // only the re-solved segments are measured again: O(changed) integrals plus an O(n) sum of
 // cached numbers (about a millisecond at 10^6 segments). Accuracy as arcLength() and
 // boundingBox() (analysis.h): the totals are those functions' results up to summation order.
@@ -21,6 +21,9 @@ public:
     [[nodiscard]] int segmentCount() const noexcept { return static_cast<int>(m_lengths.size()); }
     [[nodiscard]] double length() const noexcept { return m_length; }
     [[nodiscard]] const Box& box() const noexcept { return m_box; }
+    // curvatureExtremes() of the whole curve, at extremeSamples parameters a segment
+    [[nodiscard]] const CurvatureExtremes& extremes() const noexcept { return m_extremes; }
+    static constexpr int extremeSamples = 17;
 
 private:
     void measureSegment(const PiecewiseCurve& curve, int segment);
@@ -28,8 +31,10 @@ private:
 
     std::vector<double> m_lengths;
     std::vector<Box> m_boxes;
+    std::vector<CurvatureExtremes> m_segmentExtremes;
     double m_length = 0.0;
     Box m_box;
+    CurvatureExtremes m_extremes;
 };
 
 }  // namespace curves::engine

@@ -136,6 +136,23 @@ private slots:
         test::closeWindow(w);
     }
 
+    void propertiesReadOutTheSpaceCurvesCurvatureAndTorsion()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w && test::openExample(*w, QStringLiteral("helix.curves")));
+        auto* readout = w->findChild<QLabel*>(QStringLiteral("curvature"));
+        QVERIFY(readout);
+        // a helix of radius 20 and pitch 10 (c = 10 / 2 pi): kappa = a / (a² + c²), tau = c / (a² + c²)
+        const QRegularExpression numbers(QStringLiteral("max κ ([0-9.e+-]+) /mm, max τ ([0-9.e+-]+) /mm"));
+        const auto m = numbers.match(readout->text());
+        QVERIFY2(m.hasMatch(), qPrintable(readout->text()));
+        const double c = 10.0 / (2 * 3.14159265358979), kappa = 20 / (400 + c * c), tau = c / (400 + c * c);
+        // eight points a turn: the interpolant is within a few per cent, and bends more at its free ends
+        QVERIFY2(m.captured(1).toDouble() >= 0.95 * kappa && m.captured(1).toDouble() <= 1.5 * kappa, qPrintable(readout->text()));
+        QVERIFY2(m.captured(2).toDouble() >= 0.9 * tau && m.captured(2).toDouble() <= 3 * tau, qPrintable(readout->text()));
+        test::closeWindow(w);
+    }
+
     void theStatusBarNamesTheAxesOfTheView()
     {
         auto w = test::shownWindow();

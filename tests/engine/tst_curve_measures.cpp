@@ -1,5 +1,6 @@
-// CurveMeasures keeps arc length and bounds per segment: after local edits that update only the
-// re-solved segments, its totals equal arcLength() and boundingBox() of the whole curve exactly
+// CurveMeasures keeps arc length, bounds and curvature/torsion maxima per segment: after local
+// edits that update only the re-solved segments, its totals equal arcLength(), boundingBox() and
+// curvatureExtremes() of the whole curve exactly
 // (same segments, same summation order); a changed segment count measures anew.
 
 #include "engine/curve_measures.h"
@@ -34,6 +35,10 @@ private slots:
                     QCOMPARE(measures.length(), arcLength(curve));
                     QCOMPARE(measures.box().min, boundingBox(curve).min);
                     QCOMPARE(measures.box().max, boundingBox(curve).max);
+                    const CurvatureExtremes whole = curvatureExtremes(curve, CurveMeasures::extremeSamples);
+                    QCOMPARE(measures.extremes().maxCurvature, whole.maxCurvature);
+                    QCOMPARE(measures.extremes().maxTorsion, whole.maxTorsion);
+                    QVERIFY(whole.maxTorsion > 0);  // random 3-D walks twist
                 }
             }
     }

@@ -247,6 +247,7 @@ void PropertiesPanel::showReadouts()
     if (!curve || m_measures.box().isEmpty()) {
         ui.length->setText(QStringLiteral("–"));
         ui.bounds->setText(QStringLiteral("–"));
+        ui.curvature->setText(QStringLiteral("–"));
         return;
     }
     const QString unit = model::unitsName(m_document.project().units);
@@ -256,6 +257,12 @@ void PropertiesPanel::showReadouts()
     if (c->spec.dimension == 3)
         bounds += tr(", z %1 … %2").arg(number(b.min.z()), number(b.max.z()));
     ui.bounds->setText(bounds + QLatin1Char(' ') + unit);
+    // per unit length: 1/mm; torsion only where a curve can leave its plane
+    const engine::CurvatureExtremes& e = m_measures.extremes();
+    QString curvature = tr("max κ %1 /%2").arg(number(e.maxCurvature), unit);
+    if (c->spec.dimension == 3)
+        curvature += tr(", max τ %1 /%2").arg(number(e.maxTorsion), unit);
+    ui.curvature->setText(curvature);
 }
 
 void PropertiesPanel::showStatus()
