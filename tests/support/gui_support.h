@@ -44,13 +44,15 @@ inline void drag(QWidget* viewport, const QPoint& from, const QPoint& to, int st
         send(viewport, QEvent::MouseButtonRelease, to, button, Qt::NoButton);
 }
 
-// The main window as every window test starts: 1300 x 850, shown and exposed (null if not).
+// The main window as every window test starts: 1300 x 850, shown, exposed and active (null if
+// not): the menus' shortcuts reach only an active window, and activation comes asynchronously.
 inline std::unique_ptr<app::MainWindow> shownWindow()
 {
     auto window = std::make_unique<app::MainWindow>();
     window->resize(1300, 850);
     window->show();
-    return QTest::qWaitForWindowExposed(window.get()) ? std::move(window) : nullptr;
+    window->activateWindow();
+    return QTest::qWaitForWindowExposed(window.get()) && QTest::qWaitForWindowActive(window.get()) ? std::move(window) : nullptr;
 }
 
 // Opens a bundled example by file name and lets the fit after opening run from the event loop.
