@@ -1,6 +1,6 @@
-// Helper process of tst_save_kill: saves the kill-test project over and over, versions
-// alternating from FIRST, until it is killed. Prints "ready" once the project is built and
-// "saved X" after each save, so the test knows when saving has begun.
+// Helper process of tst_save_kill: saves version FIRST of the kill-test project once, then waits
+// to be killed. Prints "ready" once the project is built (saving begins) and "saved X" after the
+// save, so the test can time a save; a kill lands before, during or after it.
 //   save_worker PATH POINTS FIRST(A|B)             saves the project file PATH
 //   save_worker STORE POINTS FIRST(A|B) recovery   writes the recovery entry in STORE (taking
 //                                                  over the one a killed worker left, if any)
@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <unistd.h>
 
 int main(int argc, char** argv)
 {
@@ -39,16 +40,15 @@ int main(int argc, char** argv)
         return recovery ? slot->write(io::writeProject(p), {QStringLiteral("/somewhere/big.curves"), QString()})
                         : io::saveProject(path, p);
     };
-    int next = argv[3][0] == 'A' ? 0 : 1;
+    const int version = argv[3][0] == 'A' ? 0 : 1;
     std::printf("ready\n");
     std::fflush(stdout);
-    for (;;) {
-        if (const auto error = save(versions[next])) {
-            std::fprintf(stderr, "%s\n", qPrintable(error->text()));
-            return 1;
-        }
-        std::printf("saved %c\n", next == 0 ? 'A' : 'B');
-        std::fflush(stdout);
-        next = 1 - next;
+    if (const auto error = save(versions[version])) {
+        std::fprintf(stderr, "%s\n", qPrintable(error->text()));
+        return 1;
     }
+    std::printf("saved %c\n", argv[3][0]);
+    std::fflush(stdout);
+    for (;;)
+        ::pause();  // until the kill
 }

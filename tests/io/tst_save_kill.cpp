@@ -97,27 +97,40 @@ private slots:
         }
         QCOMPARE(contents(path), versionA);
 
+        // The kills spread over [0, window] ms after the worker is ready; on a loaded machine a
+        // save takes longer than the one measured, so the window adapts: it grows after a kill that
+        // came before the save finished and shrinks after one that came later, keeping both kinds
+        // frequent. At least `kills` kills, and more (up to three times as many) until both kinds
+        // have happened.
         std::mt19937 rng(20261217);
-        std::uniform_int_distribution<qint64> delay(0, saveMs * 3 / 2);
-        int sawA = 0, sawB = 0;
-        for (int k = 0; k < kills; ++k) {
+        double window = double(saveMs) * 1.5;
+        int sawA = 0, sawB = 0, early = 0, late = 0, k = 0;
+        for (; k < kills || ((early == 0 || late == 0) && k < 3 * kills); ++k) {
             const QByteArray before = contents(path);
             worker.setArguments(arguments(before == versionA ? "B" : "A"));
             worker.start();
             QVERIFY(worker.waitForReadyRead(60'000));
-            QThread::msleep(static_cast<unsigned long>(delay(rng)));
+            QThread::msleep(static_cast<unsigned long>(std::uniform_real_distribution<double>(0.0, window)(rng)));
             worker.kill();
             QVERIFY(worker.waitForFinished(60'000));
             const QByteArray after = contents(path);
             QVERIFY2(after == versionA || after == versionB,
                      qPrintable(QStringLiteral("kill %1: the file is %2 bytes and neither version").arg(k).arg(after.size())));
             (after == versionA ? sawA : sawB)++;
+            if (after == before) {  // killed before the save ended
+                ++early;
+                window *= 1.5;
+            } else {
+                ++late;
+                window = std::max(1.0, window * 0.8);
+            }
             QCOMPARE(leftOver(), QStringList());  // no temporary file
         }
-        // both outcomes happened: the kills did land before and after saves completed
-        qInfo("%s of %d points: %lld ms; after %d kills the file was version A %d times, B %d times",
-              recovery ? "recovery write" : "save", points, saveMs, kills, sawA, sawB);
-        QVERIFY(sawA > 0 && sawB > 0);
+        qInfo("%s of %d points: %lld ms; after %d kills the file was version A %d times, B %d times "
+              "(%d kills before a save ended, %d after)",
+              recovery ? "recovery write" : "save", points, saveMs, k, sawA, sawB, early, late);
+        // both kinds happened: kills landed during saves and after them
+        QVERIFY(early > 0 && late > 0);
         QVERIFY(std::holds_alternative<io::LoadedProject>(io::loadProject(path)));
     }
 };
