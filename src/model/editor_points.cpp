@@ -32,6 +32,12 @@ QString pointsText(const char* one, const char* many, const std::vector<int>& in
     return indices.size() == 1 ? tr(one).arg(indices.front()) : tr(many).arg(indices.size());
 }
 
+// A point off the plane z = 0 for a plane curve that may become 3-D (graphs stay in the plane).
+bool leavesPlane(const CurveData& c, const Vec3& p)
+{
+    return c.spec.dimension == 2 && p.z() != 0.0 && !engine::isGraphKind(c.spec.kind);
+}
+
 // Anchor, control, control for a straight Bézier segment from `from` to `to` (controls at thirds).
 std::vector<Vec3> straightBezierTail(const Vec3& from, const Vec3& to)
 {
@@ -84,6 +90,10 @@ bool Editor::appendPoint(CurveId id, const Vec3& p)
     const CurveData* c = editable(id);
     if (!c)
         return false;
+    if (leavesPlane(*c, p)) {  // placed out of its plane (a side view): 3-D first, one step
+        const MacroGuard step(m_document.undoStack(), tr("Add point %1 (the curve becomes 3-D)").arg(c->spec.points.size()));
+        return setDimension(id, 3) && appendPoint(id, p);
+    }
     const engine::CurveSpec& spec = c->spec;
     const int n = static_cast<int>(spec.points.size());
     const Vec3 point = spec.dimension == 2 ? Vec3(p.x(), p.y(), 0.0) : p;
@@ -105,6 +115,10 @@ bool Editor::insertPoint(CurveId id, int index, const Vec3& p)
     const CurveData* c = editable(id);
     if (!c)
         return false;
+    if (leavesPlane(*c, p)) {
+        const MacroGuard step(m_document.undoStack(), tr("Insert point %1 (the curve becomes 3-D)").arg(index));
+        return setDimension(id, 3) && insertPoint(id, index, p);
+    }
     const engine::CurveSpec& spec = c->spec;
     index = std::clamp(index, 0, static_cast<int>(spec.points.size()));
     const Vec3 point = spec.dimension == 2 ? Vec3(p.x(), p.y(), 0.0) : p;

@@ -326,9 +326,10 @@ void CurveScene::dragTo(const QPointF& pos, Qt::KeyboardModifiers modifiers)
 
 engine::Vec3 CurveScene::keepPlanar(const model::CurveData& curve, engine::Vec3 p)
 {
-    if (curve.spec.dimension == 2 && p.z() != 0.0) {
-        p.z() = 0.0;  // until such a drag makes the curve 3-D: Shape > 3-D first
-        emit message(tr("%1 is a plane curve: make it 3-D (Shape ▸ 3-D) to move its points in z").arg(curve.name));
+    // any other plane curve becomes 3-D when a point leaves its plane (in the same undo step)
+    if (engine::isGraphKind(curve.spec.kind) && p.z() != 0.0) {
+        p.z() = 0.0;
+        emit message(tr("%1 is a graph y(x): it stays in the x–y plane").arg(curve.name));
     }
     return p;
 }

@@ -113,7 +113,7 @@ private:
     void dragTo(const QPointF& pos, Qt::KeyboardModifiers modifiers);
     void endDrag(bool commit);  // release (commit) or Escape, a tool change, a new document
     void addPointAt(const QPointF& pos, Qt::KeyboardModifiers modifiers);
-    // A moved point of a plane curve stays in its plane (z = 0), with a word why.
+    // A moved point of a graph (function, polynomial) stays in the plane z = 0, with a word why.
     [[nodiscard]] engine::Vec3 keepPlanar(const model::CurveData& curve, engine::Vec3 p);
     // Where the Add tool puts a point clicked at `at` on `curve`: at its nearest point's depth.
     [[nodiscard]] engine::Vec3 placedAt(const model::CurveData& curve, const QPointF& at);

@@ -1,7 +1,7 @@
 // The Top, Front and Right views (View menu, Ctrl+1..3): a drag moves a point, a Bézier control
 // point or a Hermite tangent in the view's plane only, the third coordinate kept bit for bit; the
-// Add tool puts a point at the depth of the curve's nearest point; a plane curve stays in its
-// plane; the status bar and the corner name the axes shown.
+// Add tool puts a point at the depth of the curve's nearest point; a plane curve moved out of its
+// plane becomes 3-D in the same undo step (a graph stays flat); the status bar names the axes.
 
 #include "support/gui_support.h"
 
@@ -118,21 +118,59 @@ private slots:
         test::closeWindow(w);
     }
 
-    void aPlaneCurveStaysInItsPlaneWithAWordWhy()
+    void aPlaneCurveBecomes3DWhenAPointLeavesItsPlaneInOneStep()
     {
         auto w = test::shownWindow();
         QVERIFY(w);
         const auto id = w->editor().addCurve(CurveKind::CatmullRom, {{0, 0, 0}, {50, 30, 0}, {100, 0, 0}});
         w->selection().setCurrentCurve(id);
         action(*w, "actionViewFront")->trigger();
+        const int steps = w->document().undoStack().count();
+        const QPoint from = test::toViewport(*w, Vec3(50, 30, 0));
+        test::drag(w->canvas()->viewport(), from, from + QPoint(40, -30));
+        const model::CurveData* c = w->document().curve(id);
+        QVERIFY(c->spec.points[1].x() > 50 && c->spec.points[1].z() > 0);
+        QCOMPARE(c->spec.points[1].y(), 30.0);
+        QCOMPARE(c->spec.dimension, 3);
+        QCOMPARE(w->document().undoStack().count(), steps + 1);  // the move and the change to 3-D together
+        QVERIFY(w->document().undoStack().undoText().contains(QStringLiteral("becomes 3-D")));
+        w->document().undoStack().undo();
+        QCOMPARE(w->document().curve(id)->spec.dimension, 2);
+        QCOMPARE(w->document().curve(id)->spec.points[1], Vec3(50, 30, 0));
+        w->document().undoStack().redo();
+        QCOMPARE(w->document().curve(id)->spec.dimension, 3);
+
+        // the Add tool in a side view: a new plane curve's point out of the plane, one step too
+        const auto flat = w->editor().addCurve(CurveKind::Natural, {{0, 0, 0}, {20, 10, 0}});
+        w->selection().setCurrentCurve(flat);
+        action(*w, "actionAddTool")->trigger();
+        const int before = w->document().undoStack().count();
+        const QPoint above = test::toViewport(*w, Vec3(30, 10, 15));
+        test::send(w->canvas()->viewport(), QEvent::MouseButtonPress, above, Qt::LeftButton, Qt::LeftButton);
+        test::send(w->canvas()->viewport(), QEvent::MouseButtonRelease, above, Qt::LeftButton, Qt::NoButton);
+        QCOMPARE(w->document().curve(flat)->spec.dimension, 3);
+        QCOMPARE(w->document().curve(flat)->spec.points.back().y(), 10.0);  // the nearest point's depth
+        QCOMPARE(w->document().undoStack().count(), before + 1);
+        w->document().undoStack().undo();
+        QCOMPARE(w->document().curve(flat)->spec.dimension, 2);
+        QCOMPARE(w->document().curve(flat)->spec.points.size(), std::size_t(2));
+        test::closeWindow(w);
+    }
+
+    void aGraphStaysInThePlaneWithAWordWhy()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto id = w->editor().addCurve(CurveKind::Function, {{0, 0, 0}, {50, 30, 0}, {100, 0, 0}});
+        w->selection().setCurrentCurve(id);
+        action(*w, "actionViewFront")->trigger();
         const QPoint from = test::toViewport(*w, Vec3(50, 30, 0));
         test::drag(w->canvas()->viewport(), from, from + QPoint(40, -30));
         const Vec3 after = w->document().curve(id)->spec.points[1];
         QVERIFY(after.x() > 50);
-        QCOMPARE(after.y(), 30.0);
         QCOMPARE(after.z(), 0.0);
         QCOMPARE(w->document().curve(id)->spec.dimension, 2);
-        QVERIFY(w->statusBar()->currentMessage().contains(QStringLiteral("plane curve")));
+        QVERIFY(w->statusBar()->currentMessage().contains(QStringLiteral("stays in the x–y plane")));
         test::closeWindow(w);
     }
 

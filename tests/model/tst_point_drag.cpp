@@ -146,11 +146,39 @@ private slots:
         QVERIFY(!editor.beginPointDrag(id, {99}));  // no such point
     }
 
-    void aTwoDimensionalCurveKeepsZeroZ()
+    void aPlaneCurveLeavingItsPlaneBecomes3DInTheSameStep()
     {
+        const Vec3 start = point(0);
+        const int steps = doc.undoStack().count();
+        {
+            auto cancelled = editor.beginPointDrag(id, {0});
+            cancelled->moveTo({Vec3(1, 2, 3)});
+            QCOMPARE(point(0), Vec3(1, 2, 3));
+            QCOMPARE(doc.curve(id)->spec.dimension, 3);  // live: the curve is 3-D while it is out of the plane
+            cancelled->moveTo({Vec3(1, 2, 0)});
+            QCOMPARE(doc.curve(id)->spec.dimension, 2);  // and flat again when it comes back
+            cancelled->moveTo({Vec3(1, 2, 3)});
+        }  // cancelled: everything as it was
+        QCOMPARE(point(0), start);
+        QCOMPARE(doc.curve(id)->spec.dimension, 2);
+        QCOMPARE(doc.undoStack().count(), steps);
         auto drag = editor.beginPointDrag(id, {0});
         drag->moveTo({Vec3(1, 2, 3)});
-        QCOMPARE(point(0), Vec3(1, 2, 0));
+        QVERIFY(drag->commit());
+        QCOMPARE(doc.undoStack().count(), steps + 1);
+        QCOMPARE(doc.curve(id)->spec.dimension, 3);
+        doc.undoStack().undo();
+        QCOMPARE(point(0), start);
+        QCOMPARE(doc.curve(id)->spec.dimension, 2);
+    }
+
+    void aGraphKeepsZeroZ()
+    {
+        const auto graph = editor.addCurve(CurveKind::Function, {Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(2, 0, 0)});
+        auto drag = editor.beginPointDrag(graph, {1});
+        drag->moveTo({Vec3(1, 2, 3)});
+        QCOMPARE(doc.curve(graph)->spec.points[1], Vec3(1, 2, 0));
+        QCOMPARE(doc.curve(graph)->spec.dimension, 2);
     }
 
     void aTensionSliderDragIsOneStep()

@@ -1,7 +1,9 @@
 #pragma once
-// Moves points (or Hermite tangents) of one curve to new positions: one undo entry. A 2-D curve's
-// points keep z = 0. A drag builds one of these and moves it live through PointDrag before it is
-// pushed (model/point_drag.h).
+// Moves points (or Hermite tangents) of one curve to new positions: one undo entry. A plane
+// curve moved out of its plane (a point or tangent given z != 0, say by a drag in the Front view)
+// becomes 3-D in the same entry, and flat again on undo; a graph kind (function, polynomial) stays
+// in the plane, z = 0. A drag builds one of these and moves it live through PointDrag before it
+// is pushed (model/point_drag.h).
 
 #include "model/document.h"
 
@@ -27,14 +29,17 @@ public:
     void skipNextRedo() noexcept { m_skipRedo = true; }
 
 private:
-    void apply(const std::vector<engine::Vec3>& values);
+    void apply(const std::vector<engine::Vec3>& values, int dimension);
 
     Document& m_document;
     CurveId m_curve;
     Target m_target;
     std::vector<int> m_indices;
     std::vector<engine::Vec3> m_from, m_to;
-    bool m_flat = false;  // a 2-D curve: z stays 0
+    int m_dimension = 2;         // the curve's before the move
+    bool m_mayLeavePlane = false;  // a plane curve that is not a graph
+    bool m_raises = false;       // the move takes it out of the plane: 3-D after redo
+    QString m_text;
     bool m_skipRedo = false;
 };
 
