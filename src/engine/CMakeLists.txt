@@ -21,6 +21,7 @@ add_library(curves_engine STATIC
     polynomial_pieces.cpp
     spec_error.cpp
     validate.cpp
+    view_orientation.cpp
 )
 add_library(curves::engine ALIAS curves_engine)
 target_include_directories(curves_engine PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -11,6 +11,7 @@ foreach(test
         tst_curve_measures
         tst_local_rebuild
         tst_polynomial
-        tst_sampling)
+        tst_sampling
+        tst_view_orientation)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::engine)
 endforeach()
