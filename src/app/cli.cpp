@@ -70,6 +70,10 @@ struct Options {
     QCommandLineOption width{QStringLiteral("width"), tr("PNG width in pixels (instead of --dpi)."), tr("N")};
     QCommandLineOption curves{QStringLiteral("curves"), tr("Which curves to export: visible (the default) or all."), tr("WHICH")};
     QCommandLineOption controlPoints{QStringLiteral("control-points"), tr("Also draw the control points and polygons.")};
+    QCommandLineOption view{QStringLiteral("view"),
+                            tr("SVG, PDF, PNG: the side the drawing is seen from: top (x-y, the default), front (x-z), "
+                               "right (y-z) or iso (isometric). DXF keeps the true 3-D curves."),
+                            tr("VIEW")};
     QCommandLineOption help{{QStringLiteral("h"), QStringLiteral("help")}, tr("Show this help.")};
     QCommandLineOption version{{QStringLiteral("v"), QStringLiteral("version")}, tr("Show the version.")};
 
@@ -77,7 +81,7 @@ struct Options {
     {
         p.setApplicationDescription(tr("Curve Designer: design spline curves by hand.\n"
                                        "Without options it opens FILE in the designer."));
-        p.addOptions({sample, exportTo, page, landscape, fitToPage, dpi, width, curves, controlPoints, help, version});
+        p.addOptions({sample, exportTo, page, landscape, fitToPage, dpi, width, curves, controlPoints, view, help, version});
         p.addPositionalArgument(QStringLiteral("FILE"), tr("A Curve Designer project (.curves)."));
     }
 };
@@ -119,6 +123,15 @@ std::variant<io::ExportOptions, QString> exportOptions(const QCommandLineParser&
             return tr("--curves: expected visible or all, got \"%1\"").arg(parser.value(o.curves));
     }
     options.controlPoints = parser.isSet(o.controlPoints);
+    if (parser.isSet(o.view)) {
+        const auto view = engine::standardViewNamed(parser.value(o.view).toLower().toStdString());
+        if (!view)
+            return tr("--view: expected top, front, right or iso, got \"%1\"").arg(parser.value(o.view));
+        if (*view != engine::StandardView::Top && io::exportFormatFor(parser.value(o.exportTo)) == io::ExportFormat::Dxf)
+            return tr("--view: a DXF export keeps the true 3-D curves, seen from any side in CAD; "
+                      "--view %1 applies to .svg, .pdf and .png").arg(parser.value(o.view));
+        options.view = *view;
+    }
     return options;
 }
 

@@ -16,7 +16,7 @@ using io::ExportFormat;
 }  // namespace
 
 ExportDialog::ExportDialog(const model::Document& document, model::CurveId current, const QString& suggestedPath,
-                           QWidget* parent)
+                           engine::StandardView view, QWidget* parent)
     : QDialog(parent), m_document(document), m_current(current), m_ui(std::make_unique<Ui::ExportDialog>())
 {
     m_ui->setupUi(this);
@@ -34,6 +34,9 @@ ExportDialog::ExportDialog(const model::Document& document, model::CurveId curre
     ui.page->addItem(QStringLiteral("A4"), int(io::ExportOptions::Page::A4));
     ui.page->addItem(QStringLiteral("A3"), int(io::ExportOptions::Page::A3));
     ui.page->addItem(QStringLiteral("Letter"), int(io::ExportOptions::Page::Letter));
+    for (engine::StandardView v : engine::allStandardViews)
+        ui.view->addItem(io::viewDisplayName(v), int(v));
+    ui.view->setCurrentIndex(ui.view->findData(int(view)));
     ui.buttons->button(QDialogButtonBox::Ok)->setText(tr("Export"));
     restoreChoices(suggestedPath);
 
@@ -53,6 +56,7 @@ ExportDialog::ExportDialog(const model::Document& document, model::CurveId curre
     });
     connect(m_which, &QButtonGroup::idClicked, this, &ExportDialog::updateNotes);
     connect(ui.controlPoints, &QCheckBox::toggled, this, &ExportDialog::updateNotes);
+    connect(ui.view, &QComboBox::activated, this, &ExportDialog::updateNotes);
     formatChanged();
 }
 
@@ -107,6 +111,8 @@ io::ExportOptions ExportDialog::options() const
     o.dpi = ui.dpi->value();
     o.pixelWidth = ui.pixelWidth->value();
     o.transparent = ui.transparent->isChecked();
+    if (ExportFormat(ui.format->currentData().toInt()) != ExportFormat::Dxf)
+        o.view = engine::StandardView(ui.view->currentData().toInt());
     return o;
 }
 
@@ -125,6 +131,7 @@ void ExportDialog::formatChanged()
     const auto format = ExportFormat(m_ui->format->currentData().toInt());
     m_ui->pdf->setVisible(format == ExportFormat::Pdf);
     m_ui->png->setVisible(format == ExportFormat::Png);
+    m_ui->view->setEnabled(format != ExportFormat::Dxf);  // DXF: the true 3-D splines
     updateNotes();
     adjustSize();
 }

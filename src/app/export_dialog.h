@@ -2,7 +2,8 @@
 // File > Export (its form is ui/export_dialog.ui): the target file and its format (SVG, PDF, PNG,
 // DXF), which curves (all, visible, the current one), whether to draw the control points, and
 // for PDF the page, orientation, scale (1:1 or fit) and margins, for PNG the resolution or width
-// and background. It says which curves are left out or approximated, and remembers its choices.
+// and background; and the view (top, front, right, isometric; the canvas's by default, DXF always
+// 3-D). It says which curves are left out or approximated, and remembers its choices.
 
 #include "io/drawing.h"
 #include "model/document.h"
@@ -25,7 +26,7 @@ class ExportDialog final : public QDialog {
 
 public:
     ExportDialog(const model::Document& document, model::CurveId current, const QString& suggestedPath,
-                 QWidget* parent = nullptr);
+                 engine::StandardView view = engine::StandardView::Top, QWidget* parent = nullptr);
     ~ExportDialog() override;
 
     [[nodiscard]] QString path() const;

@@ -5,6 +5,7 @@
 #include "app/panels/equations_panel.h"
 #include "app/panels/points_panel.h"
 #include "app/panels/properties_panel.h"
+#include "engine/view_orientation.h"
 #include "model/curve_status.h"
 #include "ui_main_window.h"
 #include "view/curve_scene.h"
@@ -98,6 +99,16 @@ MainWindow::~MainWindow()
     // and so die before QWidget's destructor would delete these children: delete them first
     qDeleteAll(findChildren<QWidget*>(Qt::FindDirectChildrenOnly));
     delete m_scene;
+}
+
+engine::StandardView MainWindow::shownView() const
+{
+    switch (m_scene->projection().plane) {
+    case view::Plane::Top: return engine::StandardView::Top;
+    case view::Plane::Front: return engine::StandardView::Front;
+    case view::Plane::Right: return engine::StandardView::Right;
+    }
+    return engine::StandardView::Top;
 }
 
 void MainWindow::buildDocks()

@@ -28,6 +28,10 @@ namespace curves::io {
 struct RecoveryEntry;
 }
 
+namespace curves::engine {
+enum class StandardView;
+}
+
 namespace curves::app {
 
 class Autosaver;
@@ -62,6 +66,8 @@ public:
     [[nodiscard]] PointsPanel* pointsPanel() const noexcept { return m_points; }
     [[nodiscard]] EquationsPanel* equationsPanel() const noexcept { return m_equations; }
     [[nodiscard]] Ui::MainWindow& ui() noexcept { return *m_ui; }
+    // The view the canvas shows, as export and print name it (their default view).
+    [[nodiscard]] engine::StandardView shownView() const;
 
     // Save / Discard / Cancel when there are unsaved changes; true if it is fine to go on.
     bool maybeSave();

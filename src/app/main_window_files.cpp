@@ -13,6 +13,7 @@
 #include "view/curve_view.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
 #include <QFile>
 #include <QFileDialog>
@@ -251,7 +252,7 @@ void MainWindow::exportDialog()
     const QString dir = settings.value(QStringLiteral("files/lastDirectory"), QDir::homePath()).toString();
     const QString base = m_path.isEmpty() ? QDir(dir).filePath(m_untitledName.isEmpty() ? tr("drawing") : QFileInfo(m_untitledName).completeBaseName())
                                           : m_path;
-    ExportDialog dialog(m_document, m_selection->currentCurve(), base, this);
+    ExportDialog dialog(m_document, m_selection->currentCurve(), base, shownView(), this);
     if (dialog.exec() != QDialog::Accepted)
         return;
     const QString target = dialog.path(), name = QFileInfo(target).fileName();
@@ -285,6 +286,18 @@ PrintOptions savedPrintOptions()
     return {settings.value(QStringLiteral("print/fitToPage"), false).toBool(), settings.value(QStringLiteral("print/ruler"), true).toBool()};
 }
 
+// The view to print: Top, Front, Right or Isometric, starting at the canvas's.
+QComboBox* viewChooser(engine::StandardView shown)
+{
+    auto* box = new QComboBox;
+    box->setObjectName(QStringLiteral("printView"));
+    box->setToolTip(MainWindow::tr("The side the drawing is printed as seen from"));
+    for (engine::StandardView v : engine::allStandardViews)
+        box->addItem(MainWindow::tr("%1 view").arg(io::viewDisplayName(v)), int(v));
+    box->setCurrentIndex(box->findData(int(shown)));
+    return box;
+}
+
 void savePrintOptions(const PrintOptions& options)
 {
     QSettings settings;
@@ -305,6 +318,7 @@ void MainWindow::printPreview()
     QPrintPreviewDialog preview(&printer, this);
     preview.setObjectName(QStringLiteral("printPreview"));
     PrintOptions options = savedPrintOptions();
+    options.view = shownView();
     // true scale with a ruler unless asked otherwise: toggles on the preview's own toolbar
     if (auto* toolbar = preview.findChild<QToolBar*>()) {
         auto toggle = [&](const QString& text, const QString& tip, bool PrintOptions::*field) {
@@ -321,6 +335,13 @@ void MainWindow::printPreview()
         };
         toggle(tr("Fit to Page"), tr("Scale the drawing to the page instead of printing it at true size (1:1)"), &PrintOptions::fitToPage);
         toggle(tr("Ruler"), tr("Print a calibration ruler at true size in the footer, to check the printer's scale"), &PrintOptions::ruler);
+        auto* view = viewChooser(options.view);
+        toolbar->addWidget(view);
+        connect(view, &QComboBox::activated, &preview, [&options, &preview, view] {
+            options.view = engine::StandardView(view->currentData().toInt());
+            if (auto* widget = preview.findChild<QPrintPreviewWidget*>())
+                widget->updatePreview();
+        });
     }
     connect(&preview, &QPrintPreviewDialog::paintRequested, this,
             [this, &options](QPrinter* p) { printDrawing(*p, m_document.project(), displayName(), options); });
@@ -341,14 +362,16 @@ void MainWindow::print()
     auto* ruler = new QCheckBox(tr("Calibration ruler in the footer"), tab);
     ruler->setObjectName(QStringLiteral("printRuler"));
     ruler->setChecked(options.ruler);
+    auto* view = viewChooser(shownView());
     auto* layout = new QVBoxLayout(tab);
     layout->addWidget(fit);
     layout->addWidget(ruler);
+    layout->addWidget(view);
     layout->addStretch();
     dialog.setOptionTabs({tab});
     if (dialog.exec() != QDialog::Accepted)
         return;
-    options = {fit->isChecked(), ruler->isChecked()};
+    options = {fit->isChecked(), ruler->isChecked(), engine::StandardView(view->currentData().toInt())};
     savePrintOptions(options);
     printDrawing(printer, m_document.project(), displayName(), options);
 }

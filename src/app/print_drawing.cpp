@@ -65,7 +65,9 @@ void printDrawing(QPrinter& printer, const model::Project& project, const QStrin
     const QRectF page = printer.pageLayout().paintRectPixels(printer.resolution());
     const double footer = (options.ruler ? 16 : 8) * dotsPerMm;
     const QRectF area(0, 0, page.width(), page.height() - footer);  // the painter starts at the margins
-    const io::Drawing drawing = io::collectDrawing(project, io::ExportOptions{});
+    io::ExportOptions chosen;
+    chosen.view = options.view;
+    const io::Drawing drawing = io::collectDrawing(project, chosen);
     const io::Placement placement = io::placeOnPage(drawing, area, dotsPerMm, options.fitToPage);
     io::paintDrawing(painter, drawing, placement);
     const double ratio = placement.scale / (dotsPerMm * model::millimetresPerUnit(project.units));  // paper per document mm
@@ -73,7 +75,9 @@ void printDrawing(QPrinter& printer, const model::Project& project, const QStrin
     font.setPointSizeF(8);
     painter.setFont(font);
     painter.setPen(Qt::darkGray);
-    const QString name = fileName.isEmpty() ? tr("Untitled") : fileName;
+    QString name = fileName.isEmpty() ? tr("Untitled") : fileName;
+    if (options.view != engine::StandardView::Top)
+        name = tr("%1 — %2 view").arg(name, io::viewDisplayName(options.view));
     painter.drawText(QRectF(0, page.height() - footer, page.width(), footer), Qt::AlignLeft | Qt::AlignBottom,
                      tr("%1 — scale %2 (%3)").arg(name, scaleText(ratio), model::unitsName(project.units)));
     if (options.ruler)

@@ -20,6 +20,9 @@ Drawing collectDrawing(const model::Project& project, const ExportOptions& optio
 {
     Drawing d;
     d.title = project.title;
+    d.view = options.view;
+    const bool projected = options.view != engine::StandardView::Top;  // Top is the identity: no arithmetic
+    const engine::ViewOrientation orientation = engine::standardOrientation(options.view);
     d.units = project.units;
     engine::Box bounds;
     double widest = 0.0;
@@ -39,10 +42,14 @@ Drawing collectDrawing(const model::Project& project, const ExportOptions& optio
         }
         DrawnCurve drawn{c.name, c.style.color, c.style.width, c.spec.closed, curve->isExact(), curve->approximationError(),
                          curve->bezier(), options.controlPoints ? c.spec.points : std::vector<engine::Vec3>{}};
+        if (projected) {
+            drawn.pieces = engine::viewed(drawn.pieces, orientation);
+            drawn.controlPoints = engine::viewed(drawn.controlPoints, orientation);
+        }
         if (!drawn.exact)
             d.notes << tr("%1 is a polynomial of degree above 3, exported as cubic pieces within %2 %3 of it")
                            .arg(c.name).arg(drawn.approximationError, 0, 'g', 3).arg(model::unitsName(project.units));
-        bounds.include(engine::boundingBox(*curve));
+        bounds.include(projected ? engine::boundingBox(drawn.pieces) : engine::boundingBox(*curve));
         bounds.include(engine::boundingBox(std::span<const engine::Vec3>(drawn.controlPoints)));
         widest = std::max(widest, c.style.width);
         d.curves.push_back(std::move(drawn));
@@ -57,6 +64,17 @@ Drawing collectDrawing(const model::Project& project, const ExportOptions& optio
     d.maxX = bounds.max.x() + pad;
     d.maxY = bounds.max.y() + pad;
     return d;
+}
+
+QString viewDisplayName(engine::StandardView view)
+{
+    switch (view) {
+    case engine::StandardView::Top: return tr("Top (x–y)");
+    case engine::StandardView::Front: return tr("Front (x–z)");
+    case engine::StandardView::Right: return tr("Right (y–z)");
+    case engine::StandardView::Iso: return tr("Isometric");
+    }
+    return {};
 }
 
 QSizeF pageSizeMm(ExportOptions::Page page, bool landscape)

@@ -4,6 +4,7 @@
 // printing), so that all of them carry the same exact geometry.
 
 #include "engine/bezier.h"
+#include "engine/view_orientation.h"
 #include "model/project.h"
 
 #include <QRectF>
@@ -26,6 +27,9 @@ struct ExportOptions {
     double dpi = 300.0;      // raster: resolution...
     int pixelWidth = 0;      // ...or a width in pixels (0: from dpi), the height following the drawing
     bool transparent = false;
+    // The view drawn (SVG, PDF, PNG, print): the orthographic projection of the curves, exact
+    // (the projected control points). DXF ignores it and keeps the true 3-D curves.
+    engine::StandardView view = engine::StandardView::Top;
 };
 
 struct DrawnCurve {
@@ -39,8 +43,12 @@ struct DrawnCurve {
     std::vector<engine::Vec3> controlPoints;
 };
 
+// The axes a view shows, as in the export dialog: "Top (x–y)", "Isometric".
+[[nodiscard]] QString viewDisplayName(engine::StandardView view);
+
 struct Drawing {
     QString title;
+    engine::StandardView view = engine::StandardView::Top;  // pieces and points are in its coordinates
     model::Units units = model::Units::Millimetres;
     std::vector<DrawnCurve> curves;
     // In document units, y up: the curves' tight bounds, grown by half the widest stroke.

@@ -68,7 +68,10 @@ std::variant<QByteArray, Error> exportedBytes(const model::Project& project, con
         return Error{target, QString(),
                      QCoreApplication::translate("Exporter", "cannot export to \"%1\" files; supported: .svg, .pdf, .png, .dxf")
                          .arg(QFileInfo(target).suffix())};
-    return exportBytes(collectDrawing(project, options), *format, options, target);
+    ExportOptions chosen = options;
+    if (*format == ExportFormat::Dxf)
+        chosen.view = engine::StandardView::Top;  // DXF keeps the true 3-D splines, seen from any side in CAD
+    return exportBytes(collectDrawing(project, chosen), *format, chosen, target);
 }
 
 std::optional<Error> exportDrawing(const model::Project& project, const QString& target, const ExportOptions& options,

@@ -58,6 +58,8 @@ QByteArray svgDocument(const Drawing& d)
            "\" height=\"" + formatNumber(h) + unit + "\" viewBox=\"" + formatNumber(d.minX) + ' ' +
            formatNumber(svgY(d.maxY)) + ' ' + formatNumber(w) + ' ' + formatNumber(h) + "\">\n";
     out += "  <title>" + escaped(d.title.isEmpty() ? QStringLiteral("Curve Designer drawing") : d.title) + "</title>\n";
+    if (d.view != engine::StandardView::Top)  // say which side the drawing is seen from
+        out += "  <desc>" + escaped(QStringLiteral("%1 view").arg(viewDisplayName(d.view))) + "</desc>\n";
     for (std::size_t i = 0; i < d.curves.size(); ++i) {
         const DrawnCurve& c = d.curves[i];
         out += "  <path id=\"" + elementId(i, c.name) + "\" fill=\"none\" stroke=\"" + c.color.name(QColor::HexRgb).toLatin1() +

@@ -252,6 +252,40 @@ private slots:
         }
     }
 
+    // --view front draws x and z: the helix's drawing spans its rise, z from 0 to 40 mm (plus half
+    // the stroke), where the top view spans y from -20 to 20; the SVG says which view it is, and
+    // the names are accepted in any case.
+    void exportViewIsChosenOnTheCommandLine()
+    {
+        const QString helix = QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/helix.curves");
+        const QString svg = dir.filePath(QStringLiteral("helix.svg"));
+        auto exportedSvg = [&](const QStringList& view) {
+            QStringList args{QStringLiteral("--export"), svg};
+            args << view << helix;
+            const Run r = run(args);
+            if (r.exitCode != 0)
+                qWarning("%s", r.err.constData());
+            QFile f(svg);
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        };
+        auto verticalSpan = [](const QByteArray& svgText) {  // from the viewBox, y up
+            const auto m = QRegularExpression(QStringLiteral("viewBox=\"[-0-9.e]+ ([-0-9.e]+) [-0-9.e]+ ([-0-9.e]+)\""))
+                               .match(QString::fromUtf8(svgText));
+            const double top = m.hasMatch() ? -m.captured(1).toDouble() : 0.0;
+            return std::pair(top - (m.hasMatch() ? m.captured(2).toDouble() : 0.0), top);
+        };
+        const QByteArray front = exportedSvg({QStringLiteral("--view"), QStringLiteral("front")});
+        QVERIFY(front.contains("<desc>Front (x–z) view</desc>"));
+        const auto project = std::get<io::LoadedProject>(io::loadProject(helix)).project;
+        const double width = project.curves.front().style.width;
+        const auto [frontLow, frontHigh] = verticalSpan(front);
+        QVERIFY2(std::abs(frontLow + width / 2) < 1e-9 && std::abs(frontHigh - 40.0 - width / 2) < 1e-9, front.left(400).constData());
+        const auto [topLow, topHigh] = verticalSpan(exportedSvg({}));
+        QVERIFY(std::abs(topLow + 20.0 + width / 2) < 1e-3 && std::abs(topHigh - 20.0 - width / 2) < 1e-3);
+        QVERIFY(exportedSvg({QStringLiteral("--view"), QStringLiteral("ISO")}).contains("<desc>Isometric view</desc>"));
+        QVERIFY(exportedSvg({QStringLiteral("--view"), QStringLiteral("right")}).contains("<desc>Right (y–z) view</desc>"));
+    }
+
     void exportOptionsReachTheFile()
     {
         const QString example = QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/bezier-outline.curves");
@@ -344,6 +378,11 @@ private slots:
                                    << QStringLiteral("--width: expected a whole number of pixels from 1 to 100000, got \"-3\"");
         QTest::newRow("bad curves") << QStringList{QStringLiteral("--export"), pdf, QStringLiteral("--curves"), QStringLiteral("some"), good}
                                     << QStringLiteral("--curves: expected visible or all, got \"some\"");
+        QTest::newRow("bad view") << QStringList{QStringLiteral("--export"), pdf, QStringLiteral("--view"), QStringLiteral("left"), good}
+                                  << QStringLiteral("--view: expected top, front, right or iso, got \"left\"");
+        QTest::newRow("view of a DXF") << QStringList{QStringLiteral("--export"), dir.filePath(QStringLiteral("a.dxf")), QStringLiteral("--view"),
+                                                      QStringLiteral("front"), good}
+                                       << QStringLiteral("--view: a DXF export keeps the true 3-D curves");
     }
 
     void badArgumentsExitWithCodeTwo()

@@ -5,12 +5,16 @@
 
 #include "support/gui_support.h"
 
+#include "app/export_dialog.h"
 #include "view/curve_scene.h"
 
+#include <QComboBox>
+#include <QFile>
 #include <QLabel>
 #include <QRegularExpression>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QTemporaryDir>
 #include <QTest>
 
 using namespace curves;
@@ -208,6 +212,38 @@ private slots:
                                                            .arg(QLatin1Char(char('x' + c.vertical))))),
                      qPrintable(shown));
         }
+        test::closeWindow(w);
+    }
+
+    // File > Export starts at the view the canvas shows; its View combo picks another, and DXF
+    // (the true 3-D curves) has none.
+    void theExportDialogDrawsTheChosenView()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        add3d(*w, CurveKind::CatmullRom, {{0, 0, 0}, {20, 10, 30}, {40, 0, 10}});
+        QTest::keySequence(w.get(), action(*w, "actionViewFront")->shortcut());
+        QTemporaryDir dir;
+        const QString target = dir.filePath(QStringLiteral("front.svg"));
+        bool checked = false;
+        test::whenModal([](QWidget* d) { return qobject_cast<app::ExportDialog*>(d) != nullptr; }, [&](QWidget* d) {
+            auto* dialog = static_cast<app::ExportDialog*>(d);
+            auto* view = dialog->findChild<QComboBox*>(QStringLiteral("view"));
+            QVERIFY(view && view->isEnabled());
+            QCOMPARE(dialog->options().view, engine::StandardView::Front);
+            dialog->setPath(dir.filePath(QStringLiteral("x.dxf")));
+            QVERIFY(!view->isEnabled());
+            QCOMPARE(dialog->options().view, engine::StandardView::Top);
+            dialog->setPath(target);
+            QVERIFY(view->isEnabled());
+            checked = true;
+            dialog->accept();
+        });
+        action(*w, "actionExport")->trigger();
+        QVERIFY(checked);
+        QFile f(target);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QVERIFY(f.readAll().contains("<desc>Front (x–z) view</desc>"));
         test::closeWindow(w);
     }
 };

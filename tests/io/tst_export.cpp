@@ -12,6 +12,7 @@
 #include "engine/piecewise_curve.h"
 #include "io/exporter.h"
 #include "io/painted_drawing.h"
+#include "io/project_file.h"
 #include "io/project_writer.h"
 
 #include <QFile>
@@ -102,6 +103,29 @@ bool pageSizeIs(const QString& pdf, double width, double height)
     return ok;
 }
 
+// The points of each SVG path's M and C commands, in document orientation (y up), or nothing
+// (and a failure) if a path has other commands than M, C and a closing Z.
+std::vector<std::vector<QPointF>> svgPathPoints(const QByteArray& svg)
+{
+    QXmlStreamReader xml(svg);
+    std::vector<std::vector<QPointF>> paths;
+    while (!xml.atEnd())
+        if (xml.readNext() == QXmlStreamReader::StartElement && xml.name() == QLatin1String("path")) {
+            QStringList tokens = xml.attributes().value(QLatin1String("d")).toString().split(QLatin1Char(' '), Qt::SkipEmptyParts);
+            std::vector<QPointF> points;
+            while (tokens.size() >= 3 && (tokens.front() == QLatin1String("M") || tokens.front() == QLatin1String("C"))) {
+                const int n = tokens.front() == QLatin1String("M") ? 1 : 3;
+                for (int k = 0; k < n; ++k)
+                    points.emplace_back(tokens[1 + 2 * k].toDouble(), -tokens[2 + 2 * k].toDouble());
+                tokens = tokens.mid(1 + 2 * n);
+            }
+            if (!(tokens.isEmpty() || tokens == QStringList{QStringLiteral("Z")}))
+                QTest::qFail("an SVG path has an unexpected command", __FILE__, __LINE__);
+            paths.push_back(std::move(points));
+        }
+    return paths;
+}
+
 // A pixel is "ink" where it is clearly darker than white.
 bool ink(QRgb c)
 {
@@ -165,6 +189,66 @@ private slots:
         io::ExportOptions withControls;
         withControls.controlPoints = true;
         QVERIFY(exported(p, io::ExportFormat::Svg, withControls).contains("<g id=\"control-points\""));
+    }
+
+    // The helix seen from the front and in isometric: each path point is the stated projection
+    // of the engine's Bézier point (front: (x, z); iso: ((x + y)/sqrt 2, (-x + y + 2z)/sqrt 6), as
+    // docs/views.md states it), to 1e-9, and the viewBox holds the projected drawing.
+    void svgOfAViewIsTheExactProjectionOfTheEngineBezier()
+    {
+        auto loaded = io::loadProject(QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/helix.curves"));
+        QVERIFY(std::holds_alternative<io::LoadedProject>(loaded));
+        const model::Project p = std::get<io::LoadedProject>(loaded).project;
+        const auto pieces = engineBezier(p.curves.front());
+        const std::pair<engine::StandardView, QPointF (*)(const Vec3&)> views[] = {
+            {engine::StandardView::Front, [](const Vec3& q) { return QPointF(q.x(), q.z()); }},
+            {engine::StandardView::Right, [](const Vec3& q) { return QPointF(q.y(), q.z()); }},
+            {engine::StandardView::Iso, [](const Vec3& q) {
+                 return QPointF((q.x() + q.y()) / std::sqrt(2.0), (-q.x() + q.y() + 2 * q.z()) / std::sqrt(6.0));
+             }},
+        };
+        for (const auto& [view, project] : views) {
+            io::ExportOptions o;
+            o.view = view;
+            const QByteArray svg = exported(p, io::ExportFormat::Svg, o);
+            QVERIFY(svg.contains("<desc>"));
+            const auto paths = svgPathPoints(svg);
+            QCOMPARE(paths.size(), std::size_t(1));
+            const std::vector<QPointF>& points = paths.front();
+            QCOMPARE(points.size(), 3 * pieces.size() + 1);
+            double worst = 0.0;
+            for (std::size_t s = 0; s < pieces.size(); ++s) {
+                const Vec3 expected[] = {pieces[s].p0, pieces[s].c1, pieces[s].c2, pieces[s].p3};
+                for (int k = 0; k < 4; ++k) {
+                    const QPointF d = points[3 * s + std::size_t(k)] - project(expected[k]);
+                    worst = std::max(worst, std::hypot(d.x(), d.y()));
+                }
+            }
+            QVERIFY2(worst <= 1e-9, qPrintable(QStringLiteral("%1: %2").arg(io::viewDisplayName(view)).arg(worst)));
+            const io::Drawing d = io::collectDrawing(p, o);
+            for (std::size_t k = 0; k < points.size(); k += 3) {  // the on-curve points; controls may stand outside
+                const QPointF q = points[k];
+                QVERIFY(q.x() >= d.minX && q.x() <= d.maxX && q.y() >= d.minY - 1e-9 && q.y() <= d.maxY + 1e-9);
+            }
+        }
+        // the top view draws x and y, as always, with no note of a view
+        const QByteArray top = exported(p, io::ExportFormat::Svg);
+        QVERIFY(!top.contains("<desc>"));
+        QCOMPARE(svgPathPoints(top).front().front(), QPointF(pieces.front().p0.x(), pieces.front().p0.y()));
+    }
+
+    // DXF keeps the true 3-D curves whatever view is asked for.
+    void dxfIgnoresTheView()
+    {
+        auto loaded = io::loadProject(QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/helix.curves"));
+        QVERIFY(std::holds_alternative<io::LoadedProject>(loaded));
+        const model::Project& p = std::get<io::LoadedProject>(loaded).project;
+        io::ExportOptions front;
+        front.view = engine::StandardView::Front;
+        const auto a = io::exportedBytes(p, dir.filePath(QStringLiteral("a.dxf")), front);
+        const auto b = io::exportedBytes(p, dir.filePath(QStringLiteral("a.dxf")), io::ExportOptions{});
+        QVERIFY(std::holds_alternative<QByteArray>(a));
+        QCOMPARE(std::get<QByteArray>(a), std::get<QByteArray>(b));
     }
 
     void svgIsValidAndRendersLikeTheProgramsOwnPng()
