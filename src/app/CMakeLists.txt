@@ -14,6 +14,7 @@ add_library(curves_app STATIC
     main_window.cpp
     main_window_files.cpp
     main_window_menus.cpp
+    main_window_views.cpp
     main_window_recovery.cpp
     preferences_dialog.cpp
     print_drawing.cpp

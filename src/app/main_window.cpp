@@ -10,6 +10,7 @@
 #include "ui_main_window.h"
 #include "view/curve_scene.h"
 #include "view/curve_view.h"
+#include "view/view_area.h"
 
 #include <QCloseEvent>
 #include <QDockWidget>
@@ -35,10 +36,7 @@ MainWindow::MainWindow(QWidget* parent)
 {
     initResources();
     m_ui->setupUi(this);
-    m_scene = new view::CurveScene(m_document, m_editor, *m_selection, this);
-    m_view = new view::CurveView(m_scene, this);
-    m_view->setObjectName(QStringLiteral("canvas"));
-    setCentralWidget(m_view);
+    buildViews();
     delete m_ui->centralwidget;
     m_ui->centralwidget = nullptr;
     buildDocks();
@@ -58,7 +56,7 @@ MainWindow::MainWindow(QWidget* parent)
     connect(&m_document.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateFileActions);
     connect(&m_document, &model::Document::modelReset, this, &MainWindow::updateTitle);
     connect(&m_document, &model::Document::documentPropertiesChanged, this, [this] {
-        m_view->setUnits(m_document.project().units);
+        m_area->forEachCanvas([this](view::CurveView& canvas) { canvas.setUnits(m_document.project().units); });
         updateStatus();
     });
     auto statusLater = [this](model::CurveId id) {
@@ -75,21 +73,6 @@ MainWindow::MainWindow(QWidget* parent)
     connect(&m_document, &model::Document::curveChanged, this, &MainWindow::updateActions);
     connect(&m_document, &model::Document::curveInserted, this, &MainWindow::updateActions);
     connect(&m_document, &model::Document::curveRemoved, this, &MainWindow::updateActions);
-    connect(m_scene, &view::CurveScene::cursorMoved, this, [this](const QPointF& p) {
-        const QString unit = model::unitsName(m_document.project().units);
-        const view::Projection& seen = m_scene->projection();  // the axes this view shows
-        m_position->setText(tr("%1 %2  %3 %4 %5")
-                                .arg(view::Projection::axisName(seen.horizontal()))
-                                .arg(p.x(), 0, 'f', 3)
-                                .arg(view::Projection::axisName(seen.vertical()))
-                                .arg(p.y(), 0, 'f', 3)
-                                .arg(unit));
-    });
-    connect(m_view, &view::CurveView::zoomChanged, this, [this](double percent) {
-        m_zoom->setText(tr("Zoom %1%").arg(percent, 0, 'g', 4));
-    });
-    connect(m_scene, &view::CurveScene::contextMenuWanted, this, &MainWindow::showContextMenu);
-    connect(m_scene, &view::CurveScene::message, this, [this](const QString& text) { statusBar()->showMessage(text, 5000); });
     newDocument();
 }
 
@@ -103,12 +86,7 @@ MainWindow::~MainWindow()
 
 engine::StandardView MainWindow::shownView() const
 {
-    switch (m_scene->projection().plane) {
-    case view::Plane::Top: return engine::StandardView::Top;
-    case view::Plane::Front: return engine::StandardView::Front;
-    case view::Plane::Right: return engine::StandardView::Right;
-    }
-    return engine::StandardView::Top;
+    return m_area->activeStandardView();
 }
 
 void MainWindow::buildDocks()
@@ -191,10 +169,8 @@ void MainWindow::readSettings()
     m_ui->actionSnapToGrid->setChecked(settings.value(QStringLiteral("view/snap"), false).toBool());
     m_ui->actionControlPolygon->setChecked(settings.value(QStringLiteral("view/polygon"), false).toBool());
     m_ui->actionCurvatureComb->setChecked(settings.value(QStringLiteral("view/comb"), false).toBool());
-    m_view->setShowGrid(m_ui->actionGrid->isChecked());
-    m_scene->setSnapToGrid(m_ui->actionSnapToGrid->isChecked());
-    m_scene->setShowControlPolygon(m_ui->actionControlPolygon->isChecked());
-    m_scene->setShowComb(m_ui->actionCurvatureComb->isChecked());
+    applyViewSettings(*m_scene, *m_view);
+    m_area->restoreState(settings.value(QStringLiteral("window/views")).toByteArray());  // after the toggles: new panes copy them
 }
 
 void MainWindow::writeSettings() const
@@ -202,6 +178,7 @@ void MainWindow::writeSettings() const
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("window/state"), saveState());
+    settings.setValue(QStringLiteral("window/views"), m_area->saveState());
     settings.setValue(QStringLiteral("view/grid"), m_ui->actionGrid->isChecked());
     settings.setValue(QStringLiteral("view/snap"), m_ui->actionSnapToGrid->isChecked());
     settings.setValue(QStringLiteral("view/polygon"), m_ui->actionControlPolygon->isChecked());

@@ -22,6 +22,8 @@ class MainWindow;
 namespace curves::view {
 class CurveScene;
 class CurveView;
+class SpaceView;
+class ViewArea;
 }  // namespace curves::view
 
 namespace curves::io {
@@ -62,6 +64,7 @@ public:
     [[nodiscard]] model::Selection& selection() noexcept { return *m_selection; }
     [[nodiscard]] view::CurveView* canvas() const noexcept { return m_view; }
     [[nodiscard]] view::CurveScene* scene() const noexcept { return m_scene; }
+    [[nodiscard]] view::ViewArea* viewArea() const noexcept { return m_area; }
     [[nodiscard]] PropertiesPanel* propertiesPanel() const noexcept { return m_properties; }
     [[nodiscard]] PointsPanel* pointsPanel() const noexcept { return m_points; }
     [[nodiscard]] EquationsPanel* equationsPanel() const noexcept { return m_equations; }
@@ -96,6 +99,14 @@ private:
     void updateStatus();
     void readSettings();
     void writeSettings() const;
+    // main_window_views.cpp: the views in the middle and the View menu's commands
+    void buildViews();
+    void connectViewActions();
+    void connectCanvas(view::CurveScene* scene, view::CurveView* canvas);
+    void connectSpaceView(view::SpaceView* space);
+    void applyViewSettings(view::CurveScene& scene, view::CurveView& canvas) const;  // the View menu's toggles
+    void fitViewsUntilUserNavigates();
+    void updateZoomLabel();
     // main_window_menus.cpp
     void connectActions();
     void connectCombScale();
@@ -126,7 +137,8 @@ private:
     model::Editor m_editor{m_document};
     std::unique_ptr<model::Selection> m_selection;
     view::CurveScene* m_scene = nullptr;
-    view::CurveView* m_view = nullptr;
+    view::CurveView* m_view = nullptr;  // the main canvas (the Top pane of Four Views)
+    view::ViewArea* m_area = nullptr;
     CurvesPanel* m_curves = nullptr;
     PropertiesPanel* m_properties = nullptr;
     PointsPanel* m_points = nullptr;

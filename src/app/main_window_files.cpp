@@ -11,6 +11,8 @@
 #include "io/exporter.h"
 #include "ui_main_window.h"
 #include "view/curve_view.h"
+#include "view/space_view.h"
+#include "view/view_area.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -44,14 +46,18 @@ void MainWindow::adopt(model::Project project, const QString& path, const QStrin
 {
     m_document.reset(std::move(project));
     m_path = path;
-    m_view->setUnits(m_document.project().units);
+    m_area->forEachCanvas([this](view::CurveView& canvas) { canvas.setUnits(m_document.project().units); });
     updateTitle();
     updateStatus();
     updateActions();
     updateFileActions();
     // fit, and keep fitting while the window and its docks settle
-    m_view->fitUntilUserNavigates();
-    QTimer::singleShot(0, m_view, &view::CurveView::zoomToFit);
+    fitViewsUntilUserNavigates();
+    QTimer::singleShot(0, this, [this] {
+        m_area->forEachCanvas([](view::CurveView& canvas) { canvas.zoomToFit(); });
+        if (view::SpaceView* space = m_area->spaceView())
+            space->zoomToFit();
+    });
     if (!warnings.isEmpty())
         statusBar()->showMessage(warnings.join(QStringLiteral("; ")), 8000);
 }

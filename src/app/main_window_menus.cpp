@@ -14,6 +14,7 @@
 #include "ui_main_window.h"
 #include "view/curve_scene.h"
 #include "view/curve_view.h"
+#include "view/view_area.h"
 
 #include <QActionGroup>
 #include <QApplication>
@@ -106,28 +107,7 @@ void MainWindow::connectActions()
     });
     connect(ui.actionRevert, &QAction::triggered, this, &MainWindow::revertToSaved);
     connect(ui.actionRecover, &QAction::triggered, this, [this] { offerRecovery(true); });
-    connect(ui.actionZoomIn, &QAction::triggered, m_view, &view::CurveView::zoomIn);
-    connect(ui.actionZoomOut, &QAction::triggered, m_view, &view::CurveView::zoomOut);
-    connect(ui.actionZoomToFit, &QAction::triggered, m_view, &view::CurveView::zoomToFit);
-    connect(ui.actionActualSize, &QAction::triggered, m_view, &view::CurveView::actualSize);
-    connect(ui.actionGrid, &QAction::toggled, m_view, &view::CurveView::setShowGrid);
-    connect(ui.actionSnapToGrid, &QAction::toggled, m_scene, &view::CurveScene::setSnapToGrid);
-    connect(ui.actionControlPolygon, &QAction::toggled, m_scene, &view::CurveScene::setShowControlPolygon);
-    connect(ui.actionCurvatureComb, &QAction::toggled, m_scene, &view::CurveScene::setShowComb);
-    connectCombScale();
-    auto* planes = new QActionGroup(this);  // one view plane at a time
-    const std::pair<QAction*, view::Plane> planeActions[] = {
-        {ui.actionViewTop, view::Plane::Top}, {ui.actionViewFront, view::Plane::Front}, {ui.actionViewRight, view::Plane::Right}};
-    for (const auto& [a, plane] : planeActions) {
-        planes->addAction(a);
-        connect(a, &QAction::triggered, this, [this, plane = plane] { m_scene->setPlane(plane); });
-    }
-    auto* tools = new QActionGroup(this);
-    tools->addAction(ui.actionSelectTool);
-    tools->addAction(ui.actionAddTool);
-    ui.actionSelectTool->setChecked(true);
-    connect(ui.actionSelectTool, &QAction::triggered, this, [this] { m_scene->setTool(view::CurveScene::Tool::Select); });
-    connect(ui.actionAddTool, &QAction::triggered, this, [this] { m_scene->setTool(view::CurveScene::Tool::Add); });
+    connectViewActions();
     connect(ui.actionClosed, &QAction::triggered, this, [this](bool on) { m_editor.setClosed(m_selection->currentCurve(), on); });
     connect(ui.actionConvertToBezier, &QAction::triggered, this,
             [this] { m_editor.convertKind(m_selection->currentCurve(), engine::CurveKind::Bezier); });
@@ -141,14 +121,19 @@ void MainWindow::connectActions()
 void MainWindow::connectCombScale()
 {
     Ui::MainWindow& ui = *m_ui;
+    // each view has its own scale (automatic: fitted to that view); the commands act on them all
     connect(ui.actionCombScaleAutomatic, &QAction::triggered, this, [this](bool on) {
-        if (on)
-            m_scene->setAutomaticCombScale();
-        else
-            m_scene->setCombScale(m_scene->combScale());  // keep the needles as they are, fixed
+        m_area->forEachScene([on](view::CurveScene& s) {
+            if (on)
+                s.setAutomaticCombScale();
+            else
+                s.setCombScale(s.combScale());  // keep the needles as they are, fixed
+        });
     });
-    connect(ui.actionCombLonger, &QAction::triggered, this, [this] { m_scene->setCombScale(m_scene->combScale() * 1.5); });
-    connect(ui.actionCombShorter, &QAction::triggered, this, [this] { m_scene->setCombScale(m_scene->combScale() / 1.5); });
+    connect(ui.actionCombLonger, &QAction::triggered, this,
+            [this] { m_area->forEachScene([](view::CurveScene& s) { s.setCombScale(s.combScale() * 1.5); }); });
+    connect(ui.actionCombShorter, &QAction::triggered, this,
+            [this] { m_area->forEachScene([](view::CurveScene& s) { s.setCombScale(s.combScale() / 1.5); }); });
     connect(ui.actionCombScaleSet, &QAction::triggered, this, [this] {
         const QString unit = model::unitsName(m_document.project().units);
         bool ok = false;
@@ -156,7 +141,7 @@ void MainWindow::connectCombScale()
             this, tr("Comb Scale"), tr("Needle length = scale × curvature (scale in %1²):").arg(unit), m_scene->combScale(),
             1e-12, 1e12, 6, &ok, Qt::WindowFlags(), m_scene->combScale() / 10.0);
         if (ok)
-            m_scene->setCombScale(scale);
+            m_area->forEachScene([scale](view::CurveScene& s) { s.setCombScale(scale); });
     });
     connect(m_scene, &view::CurveScene::combScaleChanged, this, [this](double, bool automatic) {
         m_ui->actionCombScaleAutomatic->setChecked(automatic);
@@ -178,10 +163,9 @@ void MainWindow::buildCurveMenus()
         create->setObjectName(QStringLiteral("actionNew_%1").arg(QString::fromLatin1(engine::kindName(kind).data())));
         create->setStatusTip(tr("Start a new %1 curve: click on the canvas to place its points").arg(name));
         connect(create, &QAction::triggered, this, [this, kind] {
-            m_scene->setNewCurveKind(kind);
+            m_area->forEachScene([kind](view::CurveScene& s) { s.setNewCurveKind(kind); });
             m_selection->setCurrentCurve(m_editor.addCurve(kind));
-            m_ui->actionAddTool->setChecked(true);
-            m_scene->setTool(view::CurveScene::Tool::Add);
+            m_ui->actionAddTool->trigger();  // checks it, and every view takes the Add tool
         });
         QAction* convert = m_ui->menuKind->addAction(name);
         convert->setCheckable(true);

@@ -5,6 +5,10 @@ add_library(curves_view STATIC
     curve_scene.cpp
     curve_view.cpp
     handles_item.cpp
+    space_camera.cpp
+    space_view.cpp
+    space_view_paint.cpp
+    view_area.cpp
 )
 add_library(curves::view ALIAS curves_view)
 target_include_directories(curves_view PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -228,6 +228,21 @@ QRectF CurveScene::contentRect() const
     return r.united(m_handles->boundingRect());
 }
 
+QRectF CurveScene::drawingRect() const
+{
+    // from the document, not the items' bounds: those are padded by a few pixels, in scene units
+    // of whatever zoom the view had, and a fit from them would depend on the zoom before it
+    engine::Box box;
+    for (const model::CurveData& c : m_document.project().curves) {
+        if (!c.visible)
+            continue;
+        if (const engine::PiecewiseCurve* solved = m_document.solved(c.id))
+            box.include(engine::controlBox(solved->bezier()));
+        box.include(engine::boundingBox(std::span<const engine::Vec3>(c.spec.points)));
+    }
+    return m_projection.sceneRect(box);
+}
+
 std::optional<HandleRef> CurveScene::handleAt(const QPointF& scenePos) const
 {
     return m_handles->handleAt(scenePos);

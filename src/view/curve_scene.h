@@ -39,6 +39,8 @@ public:
     void setTool(Tool tool);
     [[nodiscard]] Tool tool() const noexcept { return m_tool; }
     void setNewCurveKind(engine::CurveKind kind) { m_newCurveKind = kind; }
+    [[nodiscard]] engine::CurveKind newCurveKind() const noexcept { return m_newCurveKind; }
+    [[nodiscard]] bool snapToGrid() const noexcept { return m_snap; }
     void setSnapToGrid(bool snap) { m_snap = snap; }
     void setGridStep(double step) { m_gridStep = step; }
     [[nodiscard]] double gridStep() const noexcept { return m_gridStep; }
@@ -53,8 +55,12 @@ public:
     void setViewExtent(double sceneUnits);  // the view's smaller side, in scene units
     static constexpr double combViewFraction = 0.15;
 
-    // The bounding rectangle of every visible curve and its points (for Zoom to Fit).
+    // The items' bounds: every visible curve and the handles, padded by a few pixels (the room
+    // the view scrolls in; cached, cheap).
     [[nodiscard]] QRectF contentRect() const;
+    // The visible curves and their points as seen, exactly (Zoom to Fit: independent of the zoom
+    // before it). A single point: an empty rectangle at it; nothing: an empty one at the origin.
+    [[nodiscard]] QRectF drawingRect() const;
     // The topmost visible curve within a few pixels of scenePos, and where on it.
     struct CurveHit {
         model::CurveId id;

@@ -56,6 +56,14 @@ CurveView::CurveView(CurveScene* scene, QWidget* parent) : QGraphicsView(scene, 
     zoomChangedInternally();
 }
 
+void CurveView::setActivePane(bool active)
+{
+    if (m_activePane == active)
+        return;
+    m_activePane = active;
+    viewport()->update();
+}
+
 void CurveView::setUnits(model::Units units)
 {
     m_units = units;
@@ -143,9 +151,9 @@ void CurveView::zoomOut()
 
 void CurveView::zoomToFit()
 {
-    QRectF content = m_scene->contentRect();
-    if (!content.isValid() || content.isEmpty())
-        content = QRectF(-50, -50, 100, 100);
+    QRectF content = m_scene->drawingRect();
+    if (content.width() <= 0 && content.height() <= 0)  // a single point, or nothing (at the origin)
+        content = QRectF(content.center() - QPointF(50, 50), QSizeF(100, 100));
     const QRectF r = content.adjusted(-0.05 * content.width(), -0.05 * content.height(), 0.05 * content.width(),
                                       0.05 * content.height());
     const QSize v = viewport()->size();
@@ -329,6 +337,14 @@ void CurveView::drawForeground(QPainter* painter, const QRectF& rect)
 
 void CurveView::drawViewName(QPainter* painter) const
 {
+    if (m_activePane) {
+        painter->save();
+        painter->resetTransform();
+        painter->setPen(QPen(activePaneColor, 2));
+        painter->setBrush(Qt::NoBrush);
+        painter->drawRect(QRectF(viewport()->rect()).adjusted(1, 1, -1, -1));
+        painter->restore();
+    }
     // which view this is and which axes it shows, in the top right corner: "Front   x →  z ↑"
     const Projection& view = m_scene->projection();
     const QString text = tr("%1   %2 →  %3 ↑").arg(planeName(view.plane), Projection::axisName(view.horizontal()),

@@ -21,6 +21,8 @@ public:
 
     void setUnits(model::Units units);
     void setShowGrid(bool show);
+    // One of several views side by side, the one the zoom commands act on: a coloured frame.
+    void setActivePane(bool active);
 
     [[nodiscard]] double zoom() const;            // screen pixels per document unit
     [[nodiscard]] double actualSizeZoom() const;  // the zoom at which the drawing shows at true size
@@ -66,6 +68,7 @@ private:
     bool m_spaceHeld = false;
     bool m_panning = false;
     bool m_autoFit = false;
+    bool m_activePane = false;
     QPoint m_panFrom;
 };
 

@@ -1,5 +1,6 @@
 #include "view/handles_item.h"
 
+#include "view/handle_style.h"
 #include "view/scene_coordinates.h"
 
 #include <QPainter>
@@ -13,15 +14,11 @@ namespace {
 
 using engine::CurveKind;
 
-const QColor pointColor(30, 30, 30);
-const QColor controlColor(90, 90, 200);
-const QColor selectedColor(230, 110, 0);
-const QColor hoverColor(0, 150, 255);
-
-bool isBezierControl(const engine::CurveSpec& spec, std::size_t i)
-{
-    return spec.kind == CurveKind::Bezier && i % 3 != 0;
-}
+const QColor& pointColor = handle_style::point;
+const QColor& controlColor = handle_style::control;
+const QColor& selectedColor = handle_style::selected;
+const QColor& hoverColor = handle_style::hover;
+using handle_style::isBezierControl;
 
 }  // namespace
 
@@ -222,7 +219,7 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
         const bool selected = m_selection.isSelected(i);
         const bool hovered = m_hovered && m_hovered->kind == HandleRef::Kind::Point && m_hovered->index == i;
         const double size = hovered ? r * 1.35 : r;
-        painter->setPen(pen(hovered ? hoverColor : (editable ? pointColor : QColor(150, 150, 150)), 1.2));
+        painter->setPen(pen(hovered ? hoverColor : (editable ? pointColor : handle_style::lockedPoint), 1.2));
         painter->setBrush(selected ? selectedColor : QColor(255, 255, 255));
         if (isBezierControl(spec, std::size_t(i)))
             painter->drawEllipse(q, size * 0.85, size * 0.85);

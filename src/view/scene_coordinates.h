@@ -7,6 +7,7 @@
 
 #include "engine/analysis.h"
 
+#include <QColor>
 #include <QPointF>
 #include <QRectF>
 #include <QString>
@@ -50,6 +51,7 @@ struct Projection {
 
 [[nodiscard]] QString planeName(Plane plane);  // "Top", "Front", "Right"
 inline constexpr Projection topView{};
+inline const QColor activePaneColor(60, 130, 220);  // the frame of the active one of Four Views
 
 enum ItemType { CurvePathItemType = 65536 + 1, HandlesItemType };
 

@@ -19,3 +19,4 @@ target_compile_definitions(tst_autosave PRIVATE AUTOSAVE_WORKER="$<TARGET_FILE:a
 add_dependencies(tst_autosave autosave_worker)
 curves_add_test(tst_progress SOURCES tst_progress.cpp LIBS curves::app)
 curves_add_test(tst_view_planes SOURCES tst_view_planes.cpp LIBS curves::app)
+curves_add_test(tst_four_views SOURCES tst_four_views.cpp LIBS curves::app)
