@@ -129,6 +129,7 @@ private:
     void rebuildRecentMenu();
     void buildExamplesMenu();
     void adopt(model::Project project, const QString& path, const QStringList& warnings);
+    void showExampleViews();  // Four Views for an example with space curves
     void updateFileActions();  // Revert to Saved needs a file and changes
     [[nodiscard]] bool isEmptyUntitled() const;  // a fresh window: nothing drawn, nothing saved
 

@@ -105,6 +105,7 @@ bool MainWindow::openFile(const QString& path)
     if (isBundledExample(path)) {  // never overwritten by Ctrl+S: saving asks where
         m_untitledName = QFileInfo(path).fileName();
         adopt(std::move(project.project), QString(), project.warnings);
+        showExampleViews();
         statusBar()->showMessage(tr("%1 is a bundled example: it is open as an untitled copy, so Save asks where to keep it")
                                      .arg(m_untitledName), 8000);
         return true;
@@ -125,7 +126,16 @@ bool MainWindow::openExample(const QString& resourcePath)
     auto& project = std::get<io::LoadedProject>(loaded);
     m_untitledName = QFileInfo(resourcePath).fileName();  // an example is saved with Save As
     adopt(std::move(project.project), QString(), project.warnings);
+    showExampleViews();
     return true;
+}
+
+void MainWindow::showExampleViews()
+{
+    // an example of space curves is there to be seen from every side
+    const auto& curves = m_document.project().curves;
+    if (std::any_of(curves.begin(), curves.end(), [](const model::CurveData& c) { return c.spec.dimension == 3; }))
+        m_ui->actionFourViews->trigger();
 }
 
 void MainWindow::openDialog()

@@ -248,6 +248,28 @@ private slots:
         test::closeWindow(w);
     }
 
+    // The space examples open in Four Views and each view shows them whole; a plane example
+    // leaves the views as they are.
+    void theSpaceExamplesOpenInFourViews()
+    {
+        for (const char* name : {"helix.curves", "trefoil-knot.curves", "pipe-route.curves"}) {
+            auto w = test::shownWindow();
+            QVERIFY(w);
+            QVERIFY(test::openExample(*w, QLatin1String(name)));
+            QCOMPARE(w->viewArea()->shown(), view::ViewArea::Shown::Four);
+            QVERIFY(w->document().curveCount() == 1 && w->document().solved(w->document().curveAt(0).id));
+            view::SpaceView* space = w->viewArea()->spaceView();
+            for (const Vec3& p : w->document().curveAt(0).spec.points)
+                QVERIFY2(space->rect().contains(at(space, p)), name);
+            test::closeWindow(w);
+        }
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        QVERIFY(test::openExample(*w, QStringLiteral("closed-natural.curves")));
+        QCOMPARE(w->viewArea()->shown(), view::ViewArea::Shown::Top);
+        test::closeWindow(w);
+    }
+
     void theArrangementSurvivesClosingTheWindow()
     {
         double rows = 0, columns = 0;
