@@ -6,6 +6,7 @@
 #include "support/gui_support.h"
 
 #include "app/export_dialog.h"
+#include "app/panels/properties_panel.h"
 #include "view/curve_scene.h"
 
 #include <QComboBox>
@@ -212,6 +213,39 @@ private slots:
                                                            .arg(QLatin1Char(char('x' + c.vertical))))),
                      qPrintable(shown));
         }
+        test::closeWindow(w);
+    }
+
+    // 2-D in the Properties panel asks before it moves points onto z = 0: Cancel keeps the curve
+    // as it is, Flatten flattens it in one undo step; a 3-D curve that is already flat is not asked.
+    void makingASpaceCurve2DAsksFirst()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto id = add3d(*w, CurveKind::CatmullRom, {{0, 0, 0}, {20, 10, 30}, {40, 0, -5}});
+        w->selection().setCurrentCurve(id);
+        auto* dimension = w->propertiesPanel()->findChild<QComboBox*>(QStringLiteral("dimension"));
+        QVERIFY(dimension && dimension->isEnabled() && dimension->currentIndex() == 1);
+        QString asked;
+        test::answerNextMessageBox(QMessageBox::Cancel, &asked);
+        dimension->setCurrentIndex(0);
+        emit dimension->activated(0);
+        QVERIFY2(asked.contains(QStringLiteral("2 points")) && asked.contains(QStringLiteral("-5 to 30")), qPrintable(asked));
+        QCOMPARE(w->document().curve(id)->spec.dimension, 3);
+        QCOMPARE(dimension->currentIndex(), 1);  // the form shows what the curve is
+        const int steps = w->document().undoStack().count();
+        test::clickInNextModal(QStringLiteral("flattenButton"));
+        emit dimension->activated(0);
+        QCOMPARE(w->document().curve(id)->spec.dimension, 2);
+        QCOMPARE(w->document().curve(id)->spec.points[1], Vec3(20, 10, 0));
+        QCOMPARE(w->document().undoStack().count(), steps + 1);
+        w->document().undoStack().undo();
+        QCOMPARE(w->document().curve(id)->spec.points[1], Vec3(20, 10, 30));
+        // flat already: no question
+        const auto flat = add3d(*w, CurveKind::CatmullRom, {{0, 0, 0}, {20, 10, 0}});
+        w->selection().setCurrentCurve(flat);
+        emit dimension->activated(0);
+        QCOMPARE(w->document().curve(flat)->spec.dimension, 2);
         test::closeWindow(w);
     }
 

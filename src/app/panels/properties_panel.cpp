@@ -5,10 +5,14 @@
 #include "ui_properties_panel.h"
 
 #include <QColorDialog>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QSignalBlocker>
 #include <QTimer>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace curves::app {
 
@@ -108,7 +112,12 @@ void PropertiesPanel::connectEditors()
     auto id = [this] { return m_selection.currentCurve(); };
     connect(ui.kind, &QComboBox::activated, this, [this, id](int i) { m_editor.convertKind(id(), CurveKind(m_ui->kind->itemData(i).toInt())); });
     connect(ui.closed, &QCheckBox::clicked, this, [this, id](bool on) { m_editor.setClosed(id(), on); });
-    connect(ui.dimension, &QComboBox::activated, this, [this, id](int i) { m_editor.setDimension(id(), i == 1 ? 3 : 2); });
+    connect(ui.dimension, &QComboBox::activated, this, [this, id](int i) {
+        if (i == 1 || confirmFlattening())
+            m_editor.setDimension(id(), i == 1 ? 3 : 2);
+        else
+            refreshForm();  // back to 3-D in the form
+    });
     connect(ui.knots, &QComboBox::activated, this, [this, id](int i) {
         m_editor.setParameterization(id(), engine::Parameterization(m_ui->knots->itemData(i).toInt()));
     });
@@ -142,6 +151,39 @@ void PropertiesPanel::connectEditors()
             m_editor.setStyle(id(), s);
         }
     });
+}
+
+bool PropertiesPanel::confirmFlattening()
+{
+    const model::CurveData* c = current();
+    if (!c)
+        return false;
+    const engine::CurveSpec& s = c->spec;
+    const auto off = [](const engine::Vec3& v) { return v.z() != 0.0; };
+    const auto count = std::count_if(s.points.begin(), s.points.end(), off);
+    if (count == 0 && std::none_of(s.tangents.begin(), s.tangents.end(), off) && !off(s.start.derivative) && !off(s.end.derivative))
+        return true;  // already flat: nothing is lost
+    double low = std::numeric_limits<double>::infinity(), high = -low;
+    for (const engine::Vec3& p : s.points) {
+        low = std::min(low, p.z());
+        high = std::max(high, p.z());
+    }
+    QMessageBox box(QMessageBox::Question, tr("Flatten %1 to 2-D?").arg(c->name),
+                    count > 0 ? (count == 1 ? tr("1 point of %1 lies off the plane z = 0 (z from %2 to %3). A 2-D curve has z = 0 "
+                                                 "everywhere: it moves onto the plane. Undo brings it back.").arg(c->name)
+                                            : tr("%1 points of %2 lie off the plane z = 0 (z from %3 to %4). A 2-D curve has z = 0 "
+                                                 "everywhere: they move onto the plane. Undo brings them back.").arg(count).arg(c->name))
+                                    .arg(low, 0, 'g', 6)
+                                    .arg(high, 0, 'g', 6)
+                              : tr("The tangents of %1 leave the plane z = 0. A 2-D curve has z = 0 everywhere: their z "
+                                   "becomes 0. Undo brings it back.").arg(c->name),
+                    QMessageBox::Cancel, this);
+    box.setObjectName(QStringLiteral("flattenQuestion"));
+    QPushButton* flatten = box.addButton(tr("Flatten"), QMessageBox::AcceptRole);
+    flatten->setObjectName(QStringLiteral("flattenButton"));
+    box.setDefaultButton(QMessageBox::Cancel);
+    box.exec();
+    return box.clickedButton() == flatten;
 }
 
 void PropertiesPanel::commitEnd(bool atEnd)

@@ -50,6 +50,8 @@ private:
     void geometryChanged(int firstSegment, int count);   // the read-outs and the status
     void showReadouts();
     void showStatus();
+    // 2-D on a curve with z off the plane: asks first (Flatten / Cancel); true to go on.
+    bool confirmFlattening();
     void commitEnd(bool atEnd);
     [[nodiscard]] const model::CurveData* current() const;
     [[nodiscard]] std::array<QDoubleSpinBox*, 3> slopeBoxes(bool atEnd) const;  // x, y, z of a clamped end
