@@ -5,6 +5,7 @@ foreach(test
         tst_curve_path_item
         tst_curvature_comb
         tst_handles_item
-        tst_curve_scene)
+        tst_curve_scene
+        tst_space_camera)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::view)
 endforeach()
