@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 exe=$(realpath "${1:-build/release/bin/curvedesigner}")
 shot=${2:-../shared/tools/screenshot.sh}
-take() {  # name example [settings...]
+take() {  # name example [settings...]; XDOTOOL_KEYS: keys pressed once the window is up
     local name=$1 example=$2; shift 2
     local home; home=$(mktemp -d)
     mkdir -p "$home/.config/Curve Designer"
@@ -16,3 +16,15 @@ take() {  # name example [settings...]
 }
 take main-window chapter-function-spline
 take curvature-comb cardinal-tension '[view]' 'comb=true' 'polygon=true'
+take four-views trefoil-knot                          # a space example opens in Four Views
+# View > 3-D alone, in perspective: real key presses and clicks (the session tool of the shared
+# folder), then the window's 1400 x 900 of the screen
+session() {  # name example steps...
+    local name=$1 example=$2; shift 2
+    local home out; home=$(mktemp -d); out=$(mktemp -d)
+    printf '%s\n' "$@" "shot $name" > "$out/steps"
+    HOME=$home bash "$(dirname "$shot")/user-session.sh" "$out/steps" --out "$out" -- "$exe" "resources/examples/$example.curves" >/dev/null
+    convert "$out/$name.png" -crop 1400x900+0+0 +repage "docs/screenshots/$name.png" && echo "saved docs/screenshots/$name.png"
+    rm -rf "$home" "$out"
+}
+session space-view pipe-route 'wait 2' 'key ctrl+4' 'wait 1' 'drag 800 250 770 235' 'click 902 667' 'wait 1'
