@@ -75,6 +75,7 @@ void MainWindow::connectCanvas(view::CurveScene* scene, view::CurveView* canvas)
 void MainWindow::connectSpaceView(view::SpaceView* space)
 {
     space->setShowGrid(m_ui->actionGrid->isChecked());
+    space->setAddTool(m_ui->actionAddTool->isChecked());
     connect(space, &view::SpaceView::message, this, [this](const QString& text) { statusBar()->showMessage(text, 5000); });
     connect(space, &view::SpaceView::contextMenuWanted, this, &MainWindow::showContextMenu);
     connect(space, &view::SpaceView::cameraChanged, this, [this, space] {
@@ -150,7 +151,11 @@ void MainWindow::connectViewActions()
     tools->addAction(ui.actionAddTool);
     ui.actionSelectTool->setChecked(true);
     auto tool = [this](view::CurveScene::Tool t) {
-        return [this, t] { m_area->forEachScene([t](view::CurveScene& s) { s.setTool(t); }); };
+        return [this, t] {
+            m_area->forEachScene([t](view::CurveScene& s) { s.setTool(t); });
+            if (view::SpaceView* space = m_area->spaceView())
+                space->setAddTool(t == view::CurveScene::Tool::Add);
+        };
     };
     connect(ui.actionSelectTool, &QAction::triggered, this, tool(view::CurveScene::Tool::Select));
     connect(ui.actionAddTool, &QAction::triggered, this, tool(view::CurveScene::Tool::Add));

@@ -340,7 +340,10 @@ void SpaceView::mouseMoveEvent(QMouseEvent* event)
 
 void SpaceView::mouseReleaseEvent(QMouseEvent* event)
 {
-    if (m_gesture == Gesture::Click) {
+    if (m_gesture == Gesture::Click && m_addTool) {
+        emit message(tr("Points are added in the Top, Front and Right views (a point where the depth is known); "
+                        "here they are selected and moved"));
+    } else if (m_gesture == Gesture::Click) {
         // a click, not an orbit: pick a curve, or clear the points' selection
         if (const model::CurveId hit = curveAt(event->position()); hit.isValid())
             m_selection.setCurrentCurve(hit);

@@ -40,6 +40,8 @@ public:
     void setPerspective(bool on);
     void setShowGrid(bool show);
     void setActivePane(bool active);  // as CurveView::setActivePane
+    // The Add tool is on: a click here says where points are added (the 2-D views), and selects nothing.
+    void setAddTool(bool on) { m_addTool = on; }
     // Where a document point appears in the widget (nothing: behind the eye).
     [[nodiscard]] std::optional<QPointF> toWidget(const engine::Vec3& p) const { return m_camera.toScreen(p); }
     // Fit now, and again whenever the view is resized, until the user navigates (as CurveView).
@@ -93,6 +95,7 @@ private:
     bool m_showGrid = true;
     bool m_autoFit = true;
     bool m_activePane = false;
+    bool m_addTool = false;
     std::unordered_map<model::CurveId, QPainterPath> m_paths;  // each curve as seen now, in widget pixels
     Gesture m_gesture = Gesture::None;
     QPointF m_pressPos, m_lastPos;

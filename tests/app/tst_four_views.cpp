@@ -11,6 +11,7 @@
 #include "view/view_area.h"
 
 #include <QSettings>
+#include <QStatusBar>
 #include <QSplitter>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -142,6 +143,16 @@ private slots:
         QCOMPARE(w->selection().points(), std::vector<int>{1});
         QCOMPARE(w->viewArea()->activeSpaceView(), space);
         QCOMPARE(w->shownView(), engine::StandardView::Iso);
+        // with the Add tool a click in the 3-D view adds nothing and says where points are added
+        action(*w, "actionAddTool")->trigger();
+        const int points = int(w->document().curve(id)->spec.points.size());
+        const QPoint empty(space->width() - 30, 30);
+        test::send(space, QEvent::MouseButtonPress, empty, Qt::LeftButton, Qt::LeftButton);
+        test::send(space, QEvent::MouseButtonRelease, empty, Qt::LeftButton, Qt::NoButton);
+        QCOMPARE(int(w->document().curve(id)->spec.points.size()), points);
+        QVERIFY(w->statusBar()->currentMessage().contains(QStringLiteral("Top, Front and Right")));
+        QCOMPARE(w->selection().points(), std::vector<int>{1});
+        action(*w, "actionSelectTool")->trigger();
         // a Shift-click in the Right pane adds to it
         view::CurveView* right = pane(*w, "rightCanvas");
         const QPoint q = inPane(right, w->document().curve(id)->spec.points[3]);
