@@ -3,6 +3,7 @@
 # no Widgets.
 add_library(curves_model STATIC
     document.cpp
+    drawing_bounds.cpp
     editor.cpp
     editor_points.cpp
     editor_properties.cpp

@@ -1,6 +1,7 @@
 #include "view/curve_scene.h"
 
 #include "engine/analysis.h"
+#include "model/drawing_bounds.h"
 #include "model/point_drag.h"
 #include "view/curve_path_item.h"
 #include "view/scene_coordinates.h"
@@ -232,15 +233,7 @@ QRectF CurveScene::drawingRect() const
 {
     // from the document, not the items' bounds: those are padded by a few pixels, in scene units
     // of whatever zoom the view had, and a fit from them would depend on the zoom before it
-    engine::Box box;
-    for (const model::CurveData& c : m_document.project().curves) {
-        if (!c.visible)
-            continue;
-        if (const engine::PiecewiseCurve* solved = m_document.solved(c.id))
-            box.include(engine::controlBox(solved->bezier()));
-        box.include(engine::boundingBox(std::span<const engine::Vec3>(c.spec.points)));
-    }
-    return m_projection.sceneRect(box);
+    return m_projection.sceneRect(model::visibleDrawingBox(m_document));
 }
 
 std::optional<HandleRef> CurveScene::handleAt(const QPointF& scenePos) const

@@ -1,5 +1,6 @@
 #include "view/space_view.h"
 
+#include "model/drawing_bounds.h"
 #include "model/point_drag.h"
 
 #include <QContextMenuEvent>
@@ -144,15 +145,7 @@ void SpaceView::fitUntilUserNavigates()
 
 engine::Box SpaceView::contentBox() const
 {
-    engine::Box box;
-    for (const model::CurveData& c : m_document.project().curves) {
-        if (!c.visible)
-            continue;
-        if (const engine::PiecewiseCurve* solved = m_document.solved(c.id))
-            box.include(engine::controlBox(solved->bezier()));
-        box.include(engine::boundingBox(std::span<const Vec3>(c.spec.points)));
-    }
-    return box;
+    return model::visibleDrawingBox(m_document);
 }
 
 void SpaceView::zoomToFit()

@@ -23,13 +23,9 @@
 #include <QTreeWidget>
 
 using namespace curves;
+using curves::test::action;
 
 namespace {
-
-QAction* action(app::MainWindow& w, const char* name)
-{
-    return w.findChild<QAction*>(QLatin1String(name));
-}
 
 QByteArray contents(const QString& path)
 {

@@ -19,15 +19,11 @@
 #include <QToolButton>
 
 using namespace curves;
+using curves::test::action;
 using engine::CurveKind;
 using engine::Vec3;
 
 namespace {
-
-QAction* action(app::MainWindow& w, const char* name)
-{
-    return w.findChild<QAction*>(QLatin1String(name));
-}
 
 view::CurveView* pane(app::MainWindow& w, const char* name)
 {

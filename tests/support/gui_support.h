@@ -8,6 +8,7 @@
 #include "view/scene_coordinates.h"
 
 #include <QAbstractButton>
+#include <QAction>
 #include <QApplication>
 #include <QMessageBox>
 #include <QMouseEvent>
@@ -20,6 +21,12 @@
 namespace curves::test {
 
 inline const QString examplesDir = QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/");
+
+// The window's action of that object name (actionUndo), or null.
+inline QAction* action(app::MainWindow& w, const char* name)
+{
+    return w.findChild<QAction*>(QLatin1String(name));
+}
 
 inline QPoint toViewport(app::MainWindow& w, const engine::Vec3& p)
 {
