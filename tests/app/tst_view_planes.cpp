@@ -1,17 +1,22 @@
 // The Top, Front and Right views (View menu, Ctrl+1..3): a drag moves a point, a Bézier control
 // point or a Hermite tangent in the view's plane only, the third coordinate kept bit for bit; the
 // Add tool puts a point at the depth of the curve's nearest point; a plane curve moved out of its
-// plane becomes 3-D in the same undo step (a graph stays flat); the status bar names the axes.
+// plane becomes 3-D in the same undo step (a graph stays flat); the status bar names the axes;
+// export and print draw the chosen view; 2-D on a space curve asks first.
 
 #include "support/gui_support.h"
 
 #include "app/export_dialog.h"
 #include "app/panels/properties_panel.h"
+#include "app/print_drawing.h"
 #include "view/curve_scene.h"
 
 #include <QComboBox>
 #include <QFile>
+#include <QImage>
 #include <QLabel>
+#include <QPrinter>
+#include <QProcess>
 #include <QRegularExpression>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -243,6 +248,44 @@ private slots:
         emit dimension->activated(0);
         QCOMPARE(w->document().curve(flat)->spec.dimension, 2);
         test::closeWindow(w);
+    }
+
+    // Printing the front view of an upright 100 mm line prints a 100 mm line at true scale (the
+    // top view would print a dot), and the footer names the view.
+    void printingDrawsTheChosenView()
+    {
+        QTemporaryDir dir;
+        model::Project p;
+        model::CurveData post;
+        post.name = QStringLiteral("Post");
+        post.spec.kind = CurveKind::Natural;
+        post.spec.dimension = 3;
+        post.spec.points = {Vec3(0, 0, 0), Vec3(0, 0, 100)};
+        post.style = {Qt::black, 0.8};
+        p.curves.push_back(post);
+        QPrinter printer(QPrinter::HighResolution);
+        printer.setOutputFormat(QPrinter::PdfFormat);
+        printer.setOutputFileName(dir.filePath(QStringLiteral("front.pdf")));
+        printer.setPageSize(QPageSize(QPageSize::A4));
+        app::printDrawing(printer, p, QStringLiteral("post.curves"), {false, false, engine::StandardView::Front});
+        QProcess render;
+        render.start(QStringLiteral("pdftoppm"), {QStringLiteral("-png"), QStringLiteral("-r"), QStringLiteral("25.4"), QStringLiteral("-singlefile"),
+                                                  dir.filePath(QStringLiteral("front.pdf")), dir.filePath(QStringLiteral("front"))});
+        QVERIFY(render.waitForFinished(30000));
+        const QImage page(dir.filePath(QStringLiteral("front.png")));
+        QVERIFY2(!page.isNull(), "pdftoppm (poppler-utils) rendered nothing");
+        int top = page.height(), bottom = -1;  // one pixel per millimetre
+        for (int y = 0; y < page.height() - 20; ++y)
+            for (int x = 0; x < page.width(); ++x)
+                if (qGray(page.pixel(x, y)) < 128) {
+                    top = std::min(top, y);
+                    bottom = std::max(bottom, y);
+                }
+        QVERIFY2(std::abs((bottom - top) - 100) <= 2, qPrintable(QStringLiteral("%1 mm").arg(bottom - top)));
+        QProcess text;
+        text.start(QStringLiteral("pdftotext"), {dir.filePath(QStringLiteral("front.pdf")), QStringLiteral("-")});
+        QVERIFY(text.waitForFinished(30000));
+        QVERIFY(QString::fromUtf8(text.readAllStandardOutput()).contains(QStringLiteral("post.curves — Front (x–z) view — scale 1:1")));
     }
 
     // File > Export starts at the view the canvas shows; its View combo picks another, and DXF
