@@ -81,9 +81,12 @@ void SpaceCamera::zoomAt(const QPointF& screen, double factor)
 
 void SpaceCamera::fit(const engine::Box& box)
 {
-    const engine::Box b = box.isEmpty() ? engine::Box{Vec3::Zero(), Vec3::Ones()} : box;
+    // nothing, or a single point: the 100 x 100 square about it in z = 0 (as the 2-D views show)
+    const Vec3 centre = box.isEmpty() ? Vec3::Zero() : Vec3((box.min + box.max) / 2.0);
+    const bool degenerate = box.isEmpty() || !((box.max - box.min).norm() > 1e-9);
+    const engine::Box b = degenerate ? engine::Box{centre - Vec3(50, 50, 0), centre + Vec3(50, 50, 0)} : box;
     target = (b.min + b.max) / 2.0;
-    const double radius = std::max((b.max - b.min).norm() / 2.0, 1e-6);
+    const double radius = (b.max - b.min).norm() / 2.0;
     const double side = std::max(std::min(viewport.width(), viewport.height()), 1.0);
     zoom = std::clamp(0.45 * side / radius, minZoom, maxZoom);
     distance = 4.0 * radius;  // the eye stays outside the drawing's sphere, with a moderate field of view

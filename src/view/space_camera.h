@@ -44,7 +44,8 @@ struct SpaceCamera {
     void orbit(const QPointF& screenDelta);  // dragging right turns the drawing right, dragging down tilts its top toward the viewer
     void pan(const QPointF& screenDelta);    // the drawing follows the cursor
     void zoomAt(const QPointF& screen, double factor);  // the point under the cursor (target depth) stays put
-    // The box fills the viewport's smaller side (with a margin); an empty box: the unit cube.
+    // The box fills the viewport's smaller side (with a margin); an empty box or a single point:
+    // the 100 x 100 square about it in z = 0, as the 2-D views show an empty drawing.
     void fit(const engine::Box& box);
 
     static constexpr double radiansPerPixel = 0.008;

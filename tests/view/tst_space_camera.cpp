@@ -103,6 +103,22 @@ private slots:
         }
     }
 
+    void anEmptyDrawingShowsTheSquareTheFlatViewsShow()
+    {
+        SpaceCamera c = camera(false);
+        c.setView(engine::StandardView::Top);
+        c.fit(engine::Box{});
+        QCOMPARE(c.target, Vec3::Zero());
+        const QPointF corner = *c.toScreen(Vec3(50, 50, 0)), centre = *c.toScreen(Vec3::Zero());
+        QVERIFY(QRectF(QPointF(0, 0), c.viewport).contains(corner));
+        QVERIFY(apart(corner, centre) > 0.3 * c.viewport.height());  // not a speck, not a close-up of a unit cube
+        engine::Box point;
+        point.include(Vec3(7, 8, 9));
+        c.fit(point);
+        QCOMPARE(c.target, Vec3(7, 8, 9));
+        QVERIFY(std::isfinite(c.zoom) && c.zoom < 100);
+    }
+
     void theStandardViewsAreTheEngines()
     {
         SpaceCamera c = camera(false);
