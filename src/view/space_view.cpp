@@ -47,17 +47,17 @@ SpaceView::SpaceView(const model::Document& document, model::Editor& editor, mod
     m_camera.setView(engine::StandardView::Iso);
     buildButtons();
     auto repaint = [this] { update(); };
+    connect(&document, &model::Document::modelAboutToBeReset, this, [this] { endGesture(false); });
     connect(&document, &model::Document::modelReset, this, [this] {
-        endGesture(false);
         m_paths.clear();
         fitUntilUserNavigates();
     });
     connect(&document, &model::Document::geometryChanged, this, [this](model::CurveId id) { forget(id); });
-    connect(&document, &model::Document::curveRemoved, this, [this](model::CurveId id) {
+    connect(&document, &model::Document::curveAboutToBeRemoved, this, [this](model::CurveId id) {
         if (m_drag && m_drag->curve() == id)
             endGesture(false);
-        forget(id);
     });
+    connect(&document, &model::Document::curveRemoved, this, [this](model::CurveId id) { forget(id); });
     connect(&document, &model::Document::curveInserted, this, repaint);
     connect(&document, &model::Document::curveMoved, this, repaint);
     connect(&document, &model::Document::pointsChanged, this, repaint);
@@ -272,6 +272,17 @@ model::CurveId SpaceView::curveAt(const QPointF& pos)
                     return c->id;
     }
     return {};
+}
+
+bool SpaceView::event(QEvent* event)
+{
+    // during a drag of points the keyboard belongs to the drag, as in the 2-D views: no shortcut
+    // (Undo, Delete, ...) changes the document under it; Escape cancels
+    if (event->type() == QEvent::ShortcutOverride && (m_gesture == Gesture::Points || m_gesture == Gesture::Refused)) {
+        event->accept();
+        return true;
+    }
+    return QWidget::event(event);
 }
 
 void SpaceView::resizeEvent(QResizeEvent* event)

@@ -226,9 +226,14 @@ private slots:
             QCOMPARE(w->document().undoStack().count(), 2);  // the curve's addition, and the drag as one entry
             w->document().undoStack().undo();
             QCOMPARE(w->document().curve(id)->spec.points[1], before);
-            // Escape during a drag puts the point back
+            // no shortcut edits the document under a drag; Escape puts the point back
             test::drag(space, from, to, 5, false);
             QVERIFY(w->document().curve(id)->spec.points[1] != before);
+            QTest::keyClick(space, Qt::Key_Z, Qt::ControlModifier);
+            QTest::keyClick(space, Qt::Key_Delete);
+            QCOMPARE(w->document().undoStack().count(), 2);
+            QCOMPARE(w->document().undoStack().index(), 1);
+            QCOMPARE(int(w->document().curve(id)->spec.points.size()), 4);
             QTest::keyClick(space, Qt::Key_Escape);
             QCOMPARE(w->document().curve(id)->spec.points[1], before);
             test::send(space, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
