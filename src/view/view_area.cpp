@@ -41,19 +41,21 @@ ViewArea::~ViewArea() = default;
 
 void ViewArea::watch(QWidget* pane)
 {
+    // the pane and what inside it takes the mouse: a canvas's viewport, the 3-D view's buttons
     pane->installEventFilter(this);
-    if (auto* canvas = qobject_cast<CurveView*>(pane))
-        canvas->viewport()->installEventFilter(this);
+    for (QWidget* inside : pane->findChildren<QWidget*>())
+        inside->installEventFilter(this);
 }
 
 bool ViewArea::eventFilter(QObject* watched, QEvent* event)
 {
     if (event->type() == QEvent::MouseButtonPress || event->type() == QEvent::FocusIn || event->type() == QEvent::Wheel) {
-        QObject* pane = watched;
-        if (auto* w = qobject_cast<QWidget*>(watched); w && qobject_cast<CurveView*>(w->parentWidget()))
-            pane = w->parentWidget();  // a canvas's viewport
-        if (pane != m_active)
-            setActive(static_cast<QWidget*>(pane));
+        for (auto* w = qobject_cast<QWidget*>(watched); w && w != this; w = w->parentWidget())
+            if (w == m_main || w == m_front || w == m_right || w == m_space) {
+                if (w != m_active)
+                    setActive(w);
+                break;
+            }
     }
     return QWidget::eventFilter(watched, event);
 }

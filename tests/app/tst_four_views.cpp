@@ -18,6 +18,8 @@
 #include <QTest>
 #include <QToolButton>
 
+#include <numbers>
+
 using namespace curves;
 using curves::test::action;
 using engine::CurveKind;
@@ -161,6 +163,10 @@ private slots:
         action(*w, "actionZoomIn")->trigger();
         QVERIFY(right->zoom() > rightZoom * 1.1);
         QCOMPARE(w->canvas()->zoom(), topZoom);
+        // a click on the 3-D view's buttons makes it the active pane too
+        QTest::mouseClick(space->findChild<QToolButton*>(QStringLiteral("spaceViewTop")), Qt::LeftButton);
+        QCOMPARE(w->viewArea()->activeSpaceView(), space);
+        QCOMPARE(space->camera().elevation, std::numbers::pi / 2);
         test::closeWindow(w);
     }
 
