@@ -10,6 +10,7 @@
 #include <QResizeEvent>
 #include <QIODevice>
 #include <QSplitter>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -20,6 +21,14 @@ namespace curves::view {
 namespace {
 
 constexpr quint32 stateMagic = 0x43564131;  // "CVA1"
+
+// The first pane's share of a two-pane splitter (a half when it has no size yet).
+double firstShare(const QSplitter* splitter)
+{
+    const QList<int> sizes = splitter ? splitter->sizes() : QList<int>();
+    const int total = sizes.size() == 2 ? sizes[0] + sizes[1] : 0;
+    return total > 0 ? double(sizes[0]) / total : 0.5;
+}
 
 }  // namespace
 
@@ -147,6 +156,8 @@ void ViewArea::show(Shown shown)
 {
     const Shown before = m_shown;
     m_shown = shown;
+    if (before == Shown::Four && shown != Shown::Four)
+        dropSidePanes();
     switch (shown) {
     case Shown::Top:
     case Shown::Front:
@@ -168,6 +179,21 @@ void ViewArea::show(Shown shown)
     }
     if (shown != before)
         emit shownChanged(shown);
+}
+
+void ViewArea::dropSidePanes()
+{
+    // hidden, they would still follow every edit of the document: made again when next shown
+    m_fractions = std::pair(firstShare(m_rows), firstShare(m_upper));
+    for (CurveView** canvas : {&m_front, &m_right}) {
+        (*canvas)->hide();
+        (*canvas)->deleteLater();  // later: the pane may be handing out the event that brought us here
+        *canvas = nullptr;
+    }
+    for (CurveScene** scene : {&m_frontScene, &m_rightScene}) {
+        (*scene)->deleteLater();
+        *scene = nullptr;
+    }
 }
 
 void ViewArea::arrangeSingle(QWidget* pane)
@@ -210,8 +236,6 @@ void ViewArea::arrangeFour()
         connect(m_rows, &QSplitter::splitterMoved, this, [this] { m_fractions.reset(); });
         layout()->addWidget(m_rows);
     }
-    // a splitter forgets the sizes of panes taken out of it: keep them across single views
-    const QList<int> upper = m_upper->sizes(), lower = m_lower->sizes(), rows = m_rows->sizes();
     m_upper->insertWidget(0, m_main);
     m_upper->insertWidget(1, space3d);
     m_lower->insertWidget(0, front);
@@ -220,16 +244,13 @@ void ViewArea::arrangeFour()
                        static_cast<QWidget*>(space3d)})
         w->show();
     m_rows->show();
-    if (first || upper.size() != 2) {
-        const int half = std::max(width(), 2) / 2;
-        m_upper->setSizes({half, half});
-        m_lower->setSizes({half, half});
-        m_rows->setSizes({std::max(height(), 2) / 2, std::max(height(), 2) / 2});
-    } else {
-        m_upper->setSizes(upper);
-        m_lower->setSizes(lower);
-        m_rows->setSizes(rows);
-    }
+    // the divisions as they were (a splitter forgets the sizes of panes taken out of it), or halves
+    if (!m_fractions && !first)
+        return;
+    if (!m_fractions)
+        m_fractions = std::pair(0.5, 0.5);
+    applyFractions();
+    QTimer::singleShot(0, this, &ViewArea::applyFractions);  // again once the splitters are laid out
 }
 
 void ViewArea::resizeEvent(QResizeEvent* event)
@@ -258,12 +279,9 @@ QByteArray ViewArea::saveState() const
     QDataStream out(&state, QIODevice::WriteOnly);
     out.setVersion(QDataStream::Qt_6_0);
     out << stateMagic << qint32(m_shown) << qint32(m_singlePlane);
-    auto share = [](const QSplitter* s) {
-        const QList<int> sizes = s ? s->sizes() : QList<int>();
-        const int total = sizes.size() == 2 ? sizes[0] + sizes[1] : 0;
-        return total > 0 ? double(sizes[0]) / total : 0.5;
-    };
-    const auto fractions = m_fractions.value_or(std::pair(share(m_rows), share(m_upper)));
+    // the divisions as shown, or as they will be shown again
+    const auto shown = std::pair(firstShare(m_rows), firstShare(m_upper));
+    const auto fractions = m_shown == Shown::Four && isVisible() ? shown : m_fractions.value_or(shown);
     out << fractions.first << fractions.second;
     const bool hasCamera = m_space != nullptr;
     out << hasCamera;

@@ -2,8 +2,9 @@
 // The middle of the window: one view (Top, Front or Right, on the main canvas, or the 3-D view)
 // or Four Views, as CAD programs lay them out: Top and 3-D above, Front and Right below, in
 // splitters whose vertical divisions move together. Every view observes the same document and
-// selection, so a drag in one moves the point in all. The extra views are made the first time
-// they are shown; the pane clicked last is the active one (zoom commands, export's default view).
+// selection, so a drag in one moves the point in all. The 3-D view is made the first time it is
+// shown; the Front and Right panes live only while Four Views is shown (hidden, they would still
+// follow every edit). The pane clicked last is the active one (zoom commands, export's default view).
 // The arrangement, the divisions and the 3-D camera's angles are saved with the window layout.
 
 #include "model/document.h"
@@ -79,6 +80,7 @@ private:
     void arrangeSingle(QWidget* pane);
     void watch(QWidget* pane);
     void applyFractions();  // the restored divisions, as fractions of the area
+    void dropSidePanes();   // leaving Four Views: the Front and Right panes go, their divisions are kept
 
 
     const model::Document& m_document;

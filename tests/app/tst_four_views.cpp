@@ -322,10 +322,20 @@ private slots:
         QVERIFY(std::abs(share(qobject_cast<QSplitter*>(splitters->widget(0))->sizes()) - columns) < 0.02);
         QVERIFY(std::abs(share(qobject_cast<QSplitter*>(splitters->widget(1))->sizes()) - columns) < 0.02);  // the cross
         QCOMPARE(w->viewArea()->spaceView()->camera().azimuth, azimuth);
-        // back to one view; the next window opens with it
+        // back to one view: the side panes go (they would follow every edit unseen), and come back
+        // with the divisions as they were; the next window opens with the one view
         QTest::keySequence(w.get(), action(*w, "actionViewFront")->shortcut());
         QCOMPARE(w->viewArea()->shown(), view::ViewArea::Shown::Front);
         QVERIFY(w->canvas()->isVisible() && !splitters->isVisible());
+        QTest::qWait(1);  // the deferred deletion
+        QVERIFY(!w->findChild<view::CurveView*>(QStringLiteral("frontCanvas")));
+        QCOMPARE(int(w->viewArea()->canvases().size()), 1);
+        action(*w, "actionFourViews")->trigger();
+        QTest::qWait(1);
+        QVERIFY(pane(*w, "frontCanvas") && pane(*w, "frontCanvas")->isVisible());
+        QVERIFY(std::abs(share(splitters->sizes()) - rows) < 0.02);
+        QVERIFY(std::abs(share(qobject_cast<QSplitter*>(splitters->widget(1))->sizes()) - columns) < 0.02);
+        QTest::keySequence(w.get(), action(*w, "actionViewFront")->shortcut());
         QVERIFY(w->close());
         w = test::shownWindow();
         QCOMPARE(w->viewArea()->shown(), view::ViewArea::Shown::Front);
