@@ -71,7 +71,10 @@ void showShortcuts(QMainWindow* window)
                "<tr><td>Zoom about the cursor</td><td><b>Wheel</b></td></tr>"
                "<tr><td>Insert a point on a curve</td><td><b>Double-click</b></td></tr>"
                "<tr><td>Extend the selection</td><td><b>Shift</b> or <b>Ctrl + click</b></td></tr>"
-               "<tr><td>Suspend snapping while dragging</td><td><b>Alt</b></td></tr></table>");
+               "<tr><td>Suspend snapping while dragging</td><td><b>Alt</b></td></tr>"
+               "<tr><td>3-D view: orbit</td><td><b>Drag</b> or <b>middle drag</b> on empty space</td></tr>"
+               "<tr><td>3-D view: pan</td><td><b>Shift + drag</b></td></tr>"
+               "<tr><td>3-D view: move points in the plane facing you</td><td><b>Drag a point</b></td></tr></table>");
     showText(window, tr("Keyboard Shortcuts"), html, false);
 }
 
