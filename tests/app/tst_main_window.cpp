@@ -15,6 +15,7 @@
 #include "io/project_file.h"
 #include "support/bad_files.h"
 #include "support/gui_support.h"
+#include "support/printed_page.h"
 #include "view/curve_scene.h"
 #include "view/curve_view.h"
 #include "view/scene_coordinates.h"
@@ -319,7 +320,6 @@ private slots:
 
     void printingIsAtTrueScaleWithAFooter()
     {
-        QTemporaryDir dir;
         model::Project p;
         model::CurveData line;
         line.name = QStringLiteral("Ruler");
@@ -327,29 +327,11 @@ private slots:
         line.spec.points = {Vec3(0, 0, 0), Vec3(100, 0, 0)};
         line.style = {Qt::black, 0.8};
         p.curves.push_back(line);
-        QPrinter printer(QPrinter::HighResolution);
-        printer.setOutputFormat(QPrinter::PdfFormat);
-        printer.setOutputFileName(dir.filePath(QStringLiteral("print.pdf")));
-        printer.setPageSize(QPageSize(QPageSize::A4));
-        app::printDrawing(printer, p, QStringLiteral("ruler.curves"), {false, false});
-        QProcess render;
-        render.start(QStringLiteral("pdftoppm"), {QStringLiteral("-png"), QStringLiteral("-r"), QStringLiteral("25.4"), QStringLiteral("-singlefile"),
-                                                  dir.filePath(QStringLiteral("print.pdf")), dir.filePath(QStringLiteral("print"))});
-        QVERIFY(render.waitForFinished(30000));
-        const QImage page(dir.filePath(QStringLiteral("print.png")));
-        QVERIFY2(!page.isNull(), "pdftoppm (poppler-utils) rendered nothing");
-        int left = page.width(), right = -1;  // one pixel per millimetre: the line is 100 px long
-        for (int y = 0; y < page.height() - 20; ++y)
-            for (int x = 0; x < page.width(); ++x)
-                if (qGray(page.pixel(x, y)) < 128) {
-                    left = std::min(left, x);
-                    right = std::max(right, x);
-                }
-        QVERIFY2(std::abs((right - left) - 100) <= 2, qPrintable(QStringLiteral("%1 mm").arg(right - left)));
-        QProcess text;
-        text.start(QStringLiteral("pdftotext"), {dir.filePath(QStringLiteral("print.pdf")), QStringLiteral("-")});
-        QVERIFY(text.waitForFinished(30000));
-        QVERIFY(QString::fromUtf8(text.readAllStandardOutput()).contains(QStringLiteral("ruler.curves — scale 1:1 (mm)")));
+        const test::PrintedPage page = test::printed(p, QStringLiteral("ruler.curves"), {false, false});
+        QVERIFY2(!page.image.isNull(), "pdftoppm (poppler-utils) rendered nothing");
+        const QRect ink = page.inkAboveFooter();  // one pixel per millimetre: the line is 100 px long
+        QVERIFY2(std::abs(ink.width() - 1 - 100) <= 2, qPrintable(QStringLiteral("%1 mm").arg(ink.width() - 1)));
+        QVERIFY(page.text.contains(QStringLiteral("ruler.curves — scale 1:1 (mm)")));
     }
 
     void printingPutsATrueSizeRulerInTheFooter()

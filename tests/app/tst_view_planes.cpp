@@ -5,18 +5,15 @@
 // export and print draw the chosen view; 2-D on a space curve asks first.
 
 #include "support/gui_support.h"
+#include "support/printed_page.h"
 
 #include "app/export_dialog.h"
 #include "app/panels/properties_panel.h"
-#include "app/print_drawing.h"
 #include "view/curve_scene.h"
 
 #include <QComboBox>
 #include <QFile>
-#include <QImage>
 #include <QLabel>
-#include <QPrinter>
-#include <QProcess>
 #include <QRegularExpression>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -254,7 +251,6 @@ private slots:
     // top view would print a dot), and the footer names the view.
     void printingDrawsTheChosenView()
     {
-        QTemporaryDir dir;
         model::Project p;
         model::CurveData post;
         post.name = QStringLiteral("Post");
@@ -263,29 +259,11 @@ private slots:
         post.spec.points = {Vec3(0, 0, 0), Vec3(0, 0, 100)};
         post.style = {Qt::black, 0.8};
         p.curves.push_back(post);
-        QPrinter printer(QPrinter::HighResolution);
-        printer.setOutputFormat(QPrinter::PdfFormat);
-        printer.setOutputFileName(dir.filePath(QStringLiteral("front.pdf")));
-        printer.setPageSize(QPageSize(QPageSize::A4));
-        app::printDrawing(printer, p, QStringLiteral("post.curves"), {false, false, engine::StandardView::Front});
-        QProcess render;
-        render.start(QStringLiteral("pdftoppm"), {QStringLiteral("-png"), QStringLiteral("-r"), QStringLiteral("25.4"), QStringLiteral("-singlefile"),
-                                                  dir.filePath(QStringLiteral("front.pdf")), dir.filePath(QStringLiteral("front"))});
-        QVERIFY(render.waitForFinished(30000));
-        const QImage page(dir.filePath(QStringLiteral("front.png")));
-        QVERIFY2(!page.isNull(), "pdftoppm (poppler-utils) rendered nothing");
-        int top = page.height(), bottom = -1;  // one pixel per millimetre
-        for (int y = 0; y < page.height() - 20; ++y)
-            for (int x = 0; x < page.width(); ++x)
-                if (qGray(page.pixel(x, y)) < 128) {
-                    top = std::min(top, y);
-                    bottom = std::max(bottom, y);
-                }
-        QVERIFY2(std::abs((bottom - top) - 100) <= 2, qPrintable(QStringLiteral("%1 mm").arg(bottom - top)));
-        QProcess text;
-        text.start(QStringLiteral("pdftotext"), {dir.filePath(QStringLiteral("front.pdf")), QStringLiteral("-")});
-        QVERIFY(text.waitForFinished(30000));
-        QVERIFY(QString::fromUtf8(text.readAllStandardOutput()).contains(QStringLiteral("post.curves — Front (x–z) view — scale 1:1")));
+        const test::PrintedPage page = test::printed(p, QStringLiteral("post.curves"), {false, false, engine::StandardView::Front});
+        QVERIFY2(!page.image.isNull(), "pdftoppm (poppler-utils) rendered nothing");
+        const QRect ink = page.inkAboveFooter();  // one pixel per millimetre: the post is 100 px tall
+        QVERIFY2(std::abs(ink.height() - 1 - 100) <= 2, qPrintable(QStringLiteral("%1 mm").arg(ink.height() - 1)));
+        QVERIFY(page.text.contains(QStringLiteral("post.curves — Front (x–z) view — scale 1:1")));
     }
 
     // File > Export starts at the view the canvas shows; its View combo picks another, and DXF
