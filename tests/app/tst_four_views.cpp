@@ -340,6 +340,12 @@ private slots:
         w = test::shownWindow();
         QCOMPARE(w->viewArea()->shown(), view::ViewArea::Shown::Front);
         QCOMPARE(w->scene()->projection().plane, view::Plane::Front);
+        // a state that is not ours, or is damaged, changes nothing
+        QVERIFY(!w->viewArea()->restoreState(QByteArray("not a layout")));
+        QByteArray damaged = w->viewArea()->saveState();
+        damaged.truncate(damaged.size() - 3);
+        QVERIFY(!w->viewArea()->restoreState(damaged));
+        QCOMPARE(w->viewArea()->shown(), view::ViewArea::Shown::Front);
         QVERIFY(w->close());
         QSettings().remove(QStringLiteral("window/views"));
     }
