@@ -155,6 +155,8 @@ SpaceView* ViewArea::space()
 void ViewArea::show(Shown shown)
 {
     const Shown before = m_shown;
+    if (shown == before && m_active && m_active->isVisible())
+        return;  // already so: nothing is rearranged, the focus stays where it is
     m_shown = shown;
     if (before == Shown::Four && shown != Shown::Four)
         dropSidePanes();
