@@ -7,6 +7,7 @@ add_library(curves_engine STATIC
     chapter_system.cpp
     chapter_system_graph.cpp
     chapter_system_spline.cpp
+    continuity.cpp
     conversion.cpp
     curve_kind.cpp
     curve_measures.cpp

@@ -12,6 +12,7 @@ foreach(test
         tst_local_rebuild
         tst_polynomial
         tst_sampling
-        tst_view_orientation)
+        tst_view_orientation
+        tst_continuity)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::engine)
 endforeach()
