@@ -1,6 +1,7 @@
 #include "app/panels/properties_panel.h"
 
 #include "model/curve_status.h"
+#include "engine/continuity.h"
 #include "model/kind_names.h"
 #include "ui_properties_panel.h"
 
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace curves::app {
 
@@ -290,6 +292,7 @@ void PropertiesPanel::showReadouts()
         ui.length->setText(QStringLiteral("–"));
         ui.bounds->setText(QStringLiteral("–"));
         ui.curvature->setText(QStringLiteral("–"));
+        ui.continuity->setText(QStringLiteral("–"));
         return;
     }
     const QString unit = model::unitsName(m_document.project().units);
@@ -305,6 +308,38 @@ void PropertiesPanel::showReadouts()
     if (c->spec.dimension == 3)
         curvature += tr(", max τ %1 /%2").arg(number(e.maxTorsion), unit);
     ui.curvature->setText(curvature);
+    ui.continuity->setText(continuityText(engine::joints(*curve)));
+}
+
+QString PropertiesPanel::continuityText(const std::vector<engine::Joint>& joints)
+{
+    if (joints.empty())
+        return tr("none (one segment)");
+    using Level = engine::Joint::Level;
+    int count[4] = {0, 0, 0, 0};
+    double worstJump = 0.0, worstKink = 0.0;
+    const engine::Joint* kink = nullptr;
+    for (const engine::Joint& j : joints) {
+        ++count[int(j.level)];
+        if (j.level == Level::G1)
+            worstJump = std::max(worstJump, j.curvatureJump);
+        if (j.level <= Level::G0 && (!kink || j.angle > worstKink)) {
+            kink = &j;
+            worstKink = j.angle;
+        }
+    }
+    QStringList parts;
+    if (count[int(Level::G2)] > 0)
+        parts << tr("G2 at %1").arg(count[int(Level::G2)]);
+    if (count[int(Level::G1)] > 0)
+        parts << tr("G1 at %1 (curvature jumps up to %2 %)").arg(count[int(Level::G1)]).arg(100.0 * worstJump, 0, 'g', 3);
+    if (count[int(Level::G0)] + count[int(Level::None)] > 0)
+        parts << tr("G0 at %1 (a kink of up to %2° between segments %3 and %4)")
+                     .arg(count[int(Level::G0)] + count[int(Level::None)])
+                     .arg(worstKink * 180.0 / std::numbers::pi, 0, 'f', 2)
+                     .arg(kink->before)
+                     .arg(kink->after);  // numbered from 0, as the Points table and the Equations
+    return parts.join(QStringLiteral(", "));
 }
 
 void PropertiesPanel::showStatus()

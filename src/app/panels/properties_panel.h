@@ -15,6 +15,11 @@
 
 #include <array>
 #include <memory>
+#include <vector>
+
+namespace curves::engine {
+struct Joint;
+}
 
 class QDoubleSpinBox;
 class QLabel;
@@ -50,6 +55,8 @@ private:
     void geometryChanged(int firstSegment, int count);   // the read-outs and the status
     void showReadouts();
     void showStatus();
+    // "G2 at 10, G1 at 2 (curvature jumps up to 35 %)": the joints in a line.
+    [[nodiscard]] static QString continuityText(const std::vector<engine::Joint>& joints);
     // 2-D on a curve with z off the plane: asks first (Flatten / Cancel); true to go on.
     bool confirmFlattening();
     void commitEnd(bool atEnd);

@@ -1,0 +1,58 @@
+// Judging a curve in the window (issue 12): Properties reads out how the segments meet — G2 for
+// a natural spline, G1 with its largest curvature jump for Catmull-Rom, G0 with the kink's angle
+// and where it is for a hand-made Bézier corner — and follows an edit that smooths the corner.
+
+#include "support/gui_support.h"
+
+#include "app/panels/properties_panel.h"
+
+#include <QLabel>
+#include <QStandardPaths>
+#include <QTest>
+
+using namespace curves;
+using engine::CurveKind;
+using engine::Vec3;
+
+namespace {
+
+QString joints(app::MainWindow& w)
+{
+    return w.propertiesPanel()->findChild<QLabel*>(QStringLiteral("continuity"))->text();
+}
+
+}  // namespace
+
+class JudgingTest : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void propertiesSayHowTheSegmentsMeet()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto natural = w->editor().addCurve(CurveKind::Natural, {{0, 0, 0}, {10, 8, 0}, {20, -3, 0}, {30, 5, 0}});
+        w->selection().setCurrentCurve(natural);
+        QCOMPARE(joints(*w), QStringLiteral("G2 at 2"));
+        const auto catmull = w->editor().addCurve(CurveKind::CatmullRom, {{0, 0, 0}, {10, 8, 0}, {12, -3, 0}, {30, 5, 0}, {31, 0, 0}});
+        w->selection().setCurrentCurve(catmull);
+        QVERIFY2(joints(*w).startsWith(QStringLiteral("G1 at ")) && joints(*w).contains(QStringLiteral("curvature jumps up to")),
+                 qPrintable(joints(*w)));
+        // a corner: the handles at the middle anchor at right angles
+        const auto corner = w->editor().addCurve(
+            CurveKind::Bezier, {{0, 0, 0}, {3, 4, 0}, {9, 0, 0}, {10, 0, 0}, {10, 2, 0}, {17, -5, 0}, {20, 0, 0}});
+        w->selection().setCurrentCurve(corner);
+        QCOMPARE(joints(*w), QStringLiteral("G0 at 1 (a kink of up to 90.00° between segments 0 and 1)"));
+        // the handle moved onto the line: the kink is gone, at once
+        w->editor().setPointCoordinates(corner, 4, Vec3(12, 0, 0));
+        QVERIFY2(joints(*w).startsWith(QStringLiteral("G1 at 1")), qPrintable(joints(*w)));
+        const auto single = w->editor().addCurve(CurveKind::Bezier, {{0, 0, 0}, {3, 4, 0}, {9, 0, 0}, {10, 0, 0}});
+        w->selection().setCurrentCurve(single);
+        QCOMPARE(joints(*w), QStringLiteral("none (one segment)"));
+        test::closeWindow(w);
+    }
+};
+
+QTEST_MAIN(JudgingTest)
+#include "tst_judging.moc"
