@@ -169,6 +169,7 @@ void MainWindow::readSettings()
     m_ui->actionSnapToGrid->setChecked(settings.value(QStringLiteral("view/snap"), false).toBool());
     m_ui->actionControlPolygon->setChecked(settings.value(QStringLiteral("view/polygon"), false).toBool());
     m_ui->actionCurvatureComb->setChecked(settings.value(QStringLiteral("view/comb"), false).toBool());
+    m_ui->actionContinuity->setChecked(settings.value(QStringLiteral("view/continuity"), false).toBool());
     applyViewSettings(*m_scene, *m_view);
     m_area->restoreState(settings.value(QStringLiteral("window/views")).toByteArray());  // after the toggles: new panes copy them
 }
@@ -183,6 +184,7 @@ void MainWindow::writeSettings() const
     settings.setValue(QStringLiteral("view/snap"), m_ui->actionSnapToGrid->isChecked());
     settings.setValue(QStringLiteral("view/polygon"), m_ui->actionControlPolygon->isChecked());
     settings.setValue(QStringLiteral("view/comb"), m_ui->actionCurvatureComb->isChecked());
+    settings.setValue(QStringLiteral("view/continuity"), m_ui->actionContinuity->isChecked());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

@@ -46,6 +46,7 @@ void MainWindow::applyViewSettings(view::CurveScene& scene, view::CurveView& can
     scene.setSnapToGrid(ui.actionSnapToGrid->isChecked());
     scene.setShowControlPolygon(ui.actionControlPolygon->isChecked());
     scene.setShowComb(ui.actionCurvatureComb->isChecked());
+    scene.setShowContinuity(ui.actionContinuity->isChecked());
     scene.setTool(ui.actionAddTool->isChecked() ? view::CurveScene::Tool::Add : view::CurveScene::Tool::Select);
     if (&scene != m_scene)
         scene.setNewCurveKind(m_scene->newCurveKind());
@@ -135,6 +136,7 @@ void MainWindow::connectViewActions()
     connect(ui.actionSnapToGrid, &QAction::toggled, this, everyScene(&view::CurveScene::setSnapToGrid));
     connect(ui.actionControlPolygon, &QAction::toggled, this, everyScene(&view::CurveScene::setShowControlPolygon));
     connect(ui.actionCurvatureComb, &QAction::toggled, this, everyScene(&view::CurveScene::setShowComb));
+    connect(ui.actionContinuity, &QAction::toggled, this, everyScene(&view::CurveScene::setShowContinuity));
     connectCombScale();
     // which views: one of five
     auto* shown = new QActionGroup(this);

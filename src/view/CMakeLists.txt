@@ -5,6 +5,7 @@ add_library(curves_view STATIC
     curve_scene.cpp
     curve_view.cpp
     handles_item.cpp
+    joint_marks_item.cpp
     space_camera.cpp
     space_view.cpp
     space_view_paint.cpp

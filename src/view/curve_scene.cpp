@@ -4,6 +4,7 @@
 #include "model/drawing_bounds.h"
 #include "model/point_drag.h"
 #include "view/curve_path_item.h"
+#include "view/joint_marks_item.h"
 #include "view/scene_coordinates.h"
 
 #include <QGraphicsRectItem>
@@ -33,6 +34,8 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
     setItemIndexMethod(QGraphicsScene::NoIndex);  // few, large items that move often
     m_handles = new HandlesItem(document, selection, m_projection);
     QGraphicsScene::addItem(m_handles);
+    m_marks = new JointMarksItem(document, m_projection);
+    QGraphicsScene::addItem(m_marks);
     using model::Document;
     // a drag ends before its curve or document goes (so it can still put its points back)
     connect(&document, &Document::modelAboutToBeReset, this, &CurveScene::cancelGesture);
@@ -60,6 +63,8 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
             if (m_showComb)
                 fitCombScale(false);
         }
+        if (id == m_selection.currentCurve() && m_marks->isVisible())
+            m_marks->refresh();
     });
     connect(&document, &Document::pointsChanged, this, [this](model::CurveId id, int first, int last) {
         if (CurvePathItem* item = itemOf(id))
@@ -89,6 +94,8 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
                                                  CurveChange::Dimension | CurveChange::Visibility;
         if (id == m_handles->curve() && (changes & handleShapes))
             m_handles->refresh();
+        if (id == m_selection.currentCurve() && (changes & CurveChange::Visibility))
+            m_marks->refresh();
     });
     connect(&selection, &model::Selection::currentCurveChanged, this, &CurveScene::onCurrentCurveChanged);
     connect(&selection, &model::Selection::pointsSelectionChanged, this, [this] { m_handles->update(); });
@@ -143,6 +150,7 @@ void CurveScene::onCurrentCurveChanged(model::CurveId id)
     for (auto& [curve, item] : m_items)
         item->setCurrent(curve == id);
     m_handles->setCurve(id);
+    m_marks->setCurve(id);
 }
 
 void CurveScene::setTool(Tool tool)
@@ -155,8 +163,14 @@ void CurveScene::setPixelSize(double sceneUnitsPerPixel)
 {
     m_pixel = sceneUnitsPerPixel;
     m_handles->setPixelSize(sceneUnitsPerPixel);
+    m_marks->setPixelSize(sceneUnitsPerPixel);
     for (auto& [id, item] : m_items)
         item->setPixelSize(sceneUnitsPerPixel);
+}
+
+void CurveScene::setShowContinuity(bool show)
+{
+    m_marks->setShown(show);
 }
 
 void CurveScene::setShowControlPolygon(bool show)

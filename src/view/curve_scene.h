@@ -24,6 +24,7 @@ class PointDrag;
 namespace curves::view {
 
 class CurvePathItem;
+class JointMarksItem;
 
 class CurveScene final : public QGraphicsScene {
     Q_OBJECT
@@ -47,6 +48,8 @@ public:
     void setPixelSize(double sceneUnitsPerPixel);
     void setShowControlPolygon(bool show);
     void setShowComb(bool show);
+    void setShowContinuity(bool show);  // marks at the current curve's joints, coloured G2 / G1 / G0
+    [[nodiscard]] const JointMarksItem& jointMarks() const noexcept { return *m_marks; }
     // The comb's scale: needle length per unit curvature. Automatic (the default) keeps the
     // longest needle at combViewFraction of the view's smaller side.
     void setCombScale(double scale);
@@ -131,6 +134,7 @@ private:
     model::Selection& m_selection;
     std::unordered_map<model::CurveId, CurvePathItem*> m_items;
     HandlesItem* m_handles = nullptr;
+    JointMarksItem* m_marks = nullptr;
     Tool m_tool = Tool::Select;
     engine::CurveKind m_newCurveKind = engine::CurveKind::CatmullRom;
     bool m_snap = false;

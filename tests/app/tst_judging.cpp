@@ -5,6 +5,7 @@
 #include "support/gui_support.h"
 
 #include "app/panels/properties_panel.h"
+#include "view/joint_marks_item.h"
 
 #include <QLabel>
 #include <QStandardPaths>
@@ -50,6 +51,47 @@ private slots:
         const auto single = w->editor().addCurve(CurveKind::Bezier, {{0, 0, 0}, {3, 4, 0}, {9, 0, 0}, {10, 0, 0}});
         w->selection().setCurrentCurve(single);
         QCOMPARE(joints(*w), QStringLiteral("none (one segment)"));
+        test::closeWindow(w);
+    }
+
+    // View > Continuity at Joints (J): a mark at each joint of the current curve in its colour,
+    // in every view, following edits; none while it is off.
+    void theCanvasMarksTheJoints()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto corner = w->editor().addCurve(
+            CurveKind::Bezier, {{0, 0, 0}, {3, 4, 0}, {9, 0, 0}, {10, 0, 0}, {10, 2, 0}, {17, -5, 0}, {20, 0, 0}});
+        w->selection().setCurrentCurve(corner);
+        const view::JointMarksItem& marks = w->scene()->jointMarks();
+        QVERIFY(marks.marks().empty());  // off: nothing measured
+        QTest::keySequence(w.get(), test::action(*w, "actionContinuity")->shortcut());
+        QVERIFY(test::action(*w, "actionContinuity")->isChecked());
+        QCOMPARE(marks.marks().size(), std::size_t(1));
+        QCOMPARE(marks.marks()[0].at, QPointF(10, 0));
+        QCOMPARE(marks.marks()[0].level, engine::Joint::Level::G0);
+        QVERIFY(marks.isVisible());
+        // a dragged anchor takes its mark along
+        const QPoint from = test::toViewport(*w, {10, 0, 0});
+        test::drag(w->canvas()->viewport(), from, from + QPoint(15, -10));
+        const Vec3 anchor = w->document().curve(corner)->spec.points[3];
+        QVERIFY(anchor != Vec3(10, 0, 0));
+        QCOMPARE(marks.marks()[0].at, w->scene()->projection().toScene(anchor));
+        // the handles typed onto one line through it: yellow
+        w->editor().setPointCoordinates(corner, 2, anchor + Vec3(-1, 0, 0));
+        w->editor().setPointCoordinates(corner, 4, anchor + Vec3(2, 0, 0));
+        QCOMPARE(marks.marks()[0].level, engine::Joint::Level::G1);
+        // a natural spline: green everywhere, and the other views mark it too
+        const auto natural = w->editor().addCurve(CurveKind::Natural, {{0, 0, 0}, {10, 8, 0}, {20, -3, 0}, {30, 5, 0}});
+        w->selection().setCurrentCurve(natural);
+        QCOMPARE(marks.marks().size(), std::size_t(2));
+        for (const auto& m : marks.marks())
+            QCOMPARE(m.level, engine::Joint::Level::G2);
+        test::action(*w, "actionFourViews")->trigger();
+        auto* front = w->findChild<view::CurveView*>(QStringLiteral("frontCanvas"));
+        QCOMPARE(static_cast<view::CurveScene*>(front->scene())->jointMarks().marks().size(), std::size_t(2));
+        test::action(*w, "actionContinuity")->trigger();
+        QVERIFY(!marks.isVisible() && marks.marks().empty());
         test::closeWindow(w);
     }
 };
