@@ -3,6 +3,8 @@
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
 
+#include <algorithm>
+
 namespace curves::view {
 
 JointMarksItem::JointMarksItem(const model::Document& document, const Projection& view) : m_document(document), m_view(&view)
@@ -58,11 +60,17 @@ void JointMarksItem::refresh()
 
 void JointMarksItem::updateBounds()
 {
+    // by hand: QRectF::united skips empty rectangles, and a point's is empty
     QRectF r;
-    for (const Mark& m : m_marks)
-        r = r.united(QRectF(m.at, m.at));
-    const double pad = 2 * markPixels * m_pixel;
-    r = m_marks.empty() ? QRectF() : r.adjusted(-pad, -pad, pad, pad);
+    if (!m_marks.empty()) {
+        QPointF low = m_marks.front().at, high = low;
+        for (const Mark& m : m_marks) {
+            low = QPointF(std::min(low.x(), m.at.x()), std::min(low.y(), m.at.y()));
+            high = QPointF(std::max(high.x(), m.at.x()), std::max(high.y(), m.at.y()));
+        }
+        const double pad = 2 * markPixels * m_pixel;
+        r = QRectF(low, high).adjusted(-pad, -pad, pad, pad);
+    }
     if (r != m_bounds) {
         prepareGeometryChange();
         m_bounds = r;
@@ -79,12 +87,12 @@ void JointMarksItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* op
     const double r = markPixels * m_pixel;
     const QRectF exposed = option->exposedRect.adjusted(-r, -r, r, r);
     painter->setRenderHint(QPainter::Antialiasing);
-    QPen outline(QColor(255, 255, 255), 1.0);
-    outline.setCosmetic(true);
-    painter->setPen(outline);
+    painter->setBrush(Qt::NoBrush);
     for (const Mark& m : m_marks)
         if (exposed.contains(m.at)) {
-            painter->setBrush(colorOf(m.level));
+            QPen ring(colorOf(m.level), 2.5);  // a ring around the point marker, which sits on the joint
+            ring.setCosmetic(true);
+            painter->setPen(ring);
             painter->drawEllipse(m.at, r, r);
         }
 }

@@ -1,8 +1,8 @@
 #pragma once
-// View > Continuity: a small mark at every joint of the current curve, coloured by how its
-// segments meet there (green G2, yellow G1, red G0: a kink), as engine::joints() measures it.
-// The marks have a fixed size in pixels and lie under the handles; nothing is computed while
-// they are hidden.
+// View > Continuity at Joints: a ring around every joint of the current curve, coloured by how
+// its segments meet there (green G2, yellow G1, red G0: a kink), as engine::joints() measures
+// it. The rings have a fixed size in pixels, around the point markers; nothing is computed
+// while they are hidden.
 
 #include "engine/continuity.h"
 #include "model/document.h"
@@ -36,7 +36,7 @@ public:
     [[nodiscard]] QRectF boundingRect() const override;
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
-    static constexpr double markPixels = 3.5;  // radius
+    static constexpr double markPixels = 8.0;  // the ring's radius: around a point's marker
 
 private:
     void updateBounds();

@@ -85,8 +85,10 @@ private slots:
         const auto natural = w->editor().addCurve(CurveKind::Natural, {{0, 0, 0}, {10, 8, 0}, {20, -3, 0}, {30, 5, 0}});
         w->selection().setCurrentCurve(natural);
         QCOMPARE(marks.marks().size(), std::size_t(2));
-        for (const auto& m : marks.marks())
+        for (const auto& m : marks.marks()) {
             QCOMPARE(m.level, engine::Joint::Level::G2);
+            QVERIFY(marks.boundingRect().contains(m.at));  // every ring is inside what gets painted
+        }
         test::action(*w, "actionFourViews")->trigger();
         auto* front = w->findChild<view::CurveView*>(QStringLiteral("frontCanvas"));
         QCOMPARE(static_cast<view::CurveScene*>(front->scene())->jointMarks().marks().size(), std::size_t(2));
