@@ -41,7 +41,6 @@ public:
     [[nodiscard]] Tool tool() const noexcept { return m_tool; }
     void setNewCurveKind(engine::CurveKind kind) { m_newCurveKind = kind; }
     [[nodiscard]] engine::CurveKind newCurveKind() const noexcept { return m_newCurveKind; }
-    [[nodiscard]] bool snapToGrid() const noexcept { return m_snap; }
     void setSnapToGrid(bool snap) { m_snap = snap; }
     void setGridStep(double step) { m_gridStep = step; }
     [[nodiscard]] double gridStep() const noexcept { return m_gridStep; }

@@ -47,10 +47,14 @@ SpaceView::SpaceView(const model::Document& document, model::Editor& editor, mod
     m_camera.setView(engine::StandardView::Iso);
     buildButtons();
     auto repaint = [this] { update(); };
+    auto moved = [this] {  // the drawing's box may have changed: measured again at the next paint
+        m_box.reset();
+        update();
+    };
     connect(&document, &model::Document::modelAboutToBeReset, this, [this] { endGesture(false); });
-    connect(&document, &model::Document::modelReset, this, [this] {
+    connect(&document, &model::Document::modelReset, this, [this] {  // the window fits the views afterwards
         m_paths.clear();
-        fitUntilUserNavigates();
+        m_box.reset();
     });
     connect(&document, &model::Document::geometryChanged, this, [this](model::CurveId id) { forget(id); });
     connect(&document, &model::Document::curveAboutToBeRemoved, this, [this](model::CurveId id) {
@@ -58,10 +62,10 @@ SpaceView::SpaceView(const model::Document& document, model::Editor& editor, mod
             endGesture(false);
     });
     connect(&document, &model::Document::curveRemoved, this, [this](model::CurveId id) { forget(id); });
-    connect(&document, &model::Document::curveInserted, this, repaint);
+    connect(&document, &model::Document::curveInserted, this, moved);
     connect(&document, &model::Document::curveMoved, this, repaint);
-    connect(&document, &model::Document::pointsChanged, this, repaint);
-    connect(&document, &model::Document::curveChanged, this, repaint);
+    connect(&document, &model::Document::pointsChanged, this, moved);
+    connect(&document, &model::Document::curveChanged, this, moved);
     connect(&selection, &model::Selection::currentCurveChanged, this, repaint);
     connect(&selection, &model::Selection::pointsSelectionChanged, this, repaint);
 }
@@ -145,7 +149,9 @@ void SpaceView::fitUntilUserNavigates()
 
 engine::Box SpaceView::contentBox() const
 {
-    return model::visibleDrawingBox(m_document);
+    if (!m_box)
+        m_box = model::visibleDrawingBox(m_document);
+    return *m_box;
 }
 
 void SpaceView::zoomToFit()
@@ -180,6 +186,7 @@ void SpaceView::cameraMoved(bool byUser)
 void SpaceView::forget(model::CurveId id)
 {
     m_paths.erase(id);
+    m_box.reset();
     update();
 }
 

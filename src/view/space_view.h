@@ -46,7 +46,7 @@ public:
     [[nodiscard]] std::optional<QPointF> toWidget(const engine::Vec3& p) const { return m_camera.toScreen(p); }
     // Fit now, and again whenever the view is resized, until the user navigates (as CurveView).
     void fitUntilUserNavigates();
-    // The visible curves and the current curve's points, in document coordinates.
+    // The visible curves and their points, in document coordinates (kept until the document changes).
     [[nodiscard]] engine::Box contentBox() const;
 
 public slots:
@@ -98,6 +98,7 @@ private:
     bool m_activePane = false;
     bool m_addTool = false;
     std::unordered_map<model::CurveId, QPainterPath> m_paths;  // each curve as seen now, in widget pixels
+    mutable std::optional<engine::Box> m_box;                  // contentBox(), for the grid of every paint
     Gesture m_gesture = Gesture::None;
     QPointF m_pressPos, m_lastPos;
     SpaceCamera m_cameraAtPress;  // Escape puts an orbit or a pan back

@@ -20,7 +20,7 @@ namespace curves::view {
 
 namespace {
 
-constexpr quint32 stateMagic = 0x43564131;  // "CVA1"
+constexpr quint32 stateMagic = 0x43564132;  // "CVA2"
 
 // The first pane's share of a two-pane splitter (a half when it has no size yet).
 double firstShare(const QSplitter* splitter)
@@ -164,8 +164,7 @@ void ViewArea::show(Shown shown)
     case Shown::Top:
     case Shown::Front:
     case Shown::Right:
-        m_singlePlane = shown == Shown::Top ? Plane::Top : shown == Shown::Front ? Plane::Front : Plane::Right;
-        m_mainScene->setPlane(m_singlePlane);
+        m_mainScene->setPlane(shown == Shown::Top ? Plane::Top : shown == Shown::Front ? Plane::Front : Plane::Right);
         arrangeSingle(m_main);
         setActive(m_main);
         break;
@@ -280,7 +279,7 @@ QByteArray ViewArea::saveState() const
     QByteArray state;
     QDataStream out(&state, QIODevice::WriteOnly);
     out.setVersion(QDataStream::Qt_6_0);
-    out << stateMagic << qint32(m_shown) << qint32(m_singlePlane);
+    out << stateMagic << qint32(m_shown);
     // the divisions as shown, or as they will be shown again
     const auto shown = std::pair(firstShare(m_rows), firstShare(m_upper));
     const auto fractions = m_shown == Shown::Four && isVisible() ? shown : m_fractions.value_or(shown);
@@ -299,13 +298,13 @@ bool ViewArea::restoreState(const QByteArray& state)
     QDataStream in(state);
     in.setVersion(QDataStream::Qt_6_0);
     quint32 magic = 0;
-    qint32 shown = 0, plane = 0;
+    qint32 shown = 0;
     double rows = 0.5, columns = 0.5;
     bool hasCamera = false;
-    in >> magic >> shown >> plane >> rows >> columns >> hasCamera;
+    in >> magic >> shown >> rows >> columns >> hasCamera;
     const auto fraction = [](double f) { return f > 0.02 && f < 0.98; };  // NaN fails too
-    if (in.status() != QDataStream::Ok || magic != stateMagic || shown < 0 || shown > qint32(Shown::Four) || plane < 0 ||
-        plane > qint32(Plane::Right) || !fraction(rows) || !fraction(columns))
+    if (in.status() != QDataStream::Ok || magic != stateMagic || shown < 0 || shown > qint32(Shown::Four) ||
+        !fraction(rows) || !fraction(columns))
         return false;
     SpaceCamera camera;
     if (hasCamera) {
@@ -313,14 +312,9 @@ bool ViewArea::restoreState(const QByteArray& state)
         if (in.status() != QDataStream::Ok || !std::isfinite(camera.azimuth) || !std::isfinite(camera.elevation))
             return false;
     }
-    if (Shown(shown) == Shown::Four) {
-        m_singlePlane = Plane(plane);  // where Ctrl+1..3 would have gone back to
-        show(Shown::Four);
-        m_fractions = std::pair(rows, columns);
-        applyFractions();
-    } else {
-        show(Shown(shown));
-    }
+    m_fractions = std::pair(rows, columns);  // Four Views' divisions, now or when next shown
+    show(Shown(shown));
+    applyFractions();
     if (hasCamera) {
         SpaceView* s = space();
         SpaceCamera c = s->camera();

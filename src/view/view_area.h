@@ -88,7 +88,6 @@ private:
     model::Selection& m_selection;
     CurveScene* m_mainScene;
     CurveView* m_main;
-    Plane m_singlePlane = Plane::Top;  // the main canvas's plane when it is shown alone
     CurveScene* m_frontScene = nullptr;
     CurveScene* m_rightScene = nullptr;
     CurveView* m_front = nullptr;
