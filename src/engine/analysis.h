@@ -84,8 +84,10 @@ struct CurvePosition {
     double distance = 0.0;
     Vec3 point = Vec3::Zero();
 };
-// The point of the curve nearest to `query`: per segment, 9 samples refined by Newton's method on
-// (P - q) . P' = 0, segments pruned by their control hull. With an `ignoredAxis` (0, 1 or 2),
+// The point of the curve nearest to `query`: per segment, the sign of (P - q) . P' sampled 25
+// times, each minimum it brackets refined by Newton's method safeguarded by bisection (and
+// sampled distance minima by Newton, for a pair of roots between two samples), segments pruned
+// by their control hull. With an `ignoredAxis` (0, 1 or 2),
 // distances leave that coordinate out: a 3-D curve as a view shows it (2 from the top, 1 from
 // the front, 0 from the right). Empty curve: nothing.
 [[nodiscard]] std::optional<CurvePosition> nearestPoint(const PiecewiseCurve& curve, const Vec3& query,

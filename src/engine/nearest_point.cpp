@@ -8,8 +8,10 @@ namespace curves::engine {
 
 namespace {
 
-constexpr int samplesPerSegment = 9;
-constexpr int newtonSteps = 12;
+// f is a polynomial of degree 5 on a cubic piece: its sign is sampled this often per segment, and
+// each change from - to + brackets a minimum (two within 1/24 of each other are nearly equal).
+constexpr int samplesPerSegment = 25;
+constexpr int newtonSteps = 60;  // Newton needs a few; bisection, when it takes over, up to ~50
 
 // Distance from q to the box around a segment's control points: a lower bound for the segment.
 double hullDistance(std::span<const CubicBezier> pieces, const Vec3& q, const Vec3& mask)
@@ -24,14 +26,44 @@ double hullDistance(std::span<const CubicBezier> pieces, const Vec3& q, const Ve
     return outside.cwiseProduct(mask).norm();
 }
 
-// Newton's method on f(t) = (P(t) - q) . P'(t), kept inside [0, 1]; `mask` drops the ignored axis.
-double refine(const PiecewiseCurve& c, int segment, const Vec3& q, double t, const Vec3& mask)
+// f(t) = (P(t) - q) . P'(t), half the derivative of the squared distance, and its derivative;
+// `mask` drops the ignored axis.
+double slope(const PiecewiseCurve& c, int segment, const Vec3& q, double t, const Vec3& mask, double* df)
 {
+    const Vec3 r = (c.point(segment, t) - q).cwiseProduct(mask);
+    const Vec3 d1 = c.derivative(segment, t).cwiseProduct(mask);
+    if (df)
+        *df = d1.squaredNorm() + r.dot(c.secondDerivative(segment, t).cwiseProduct(mask));
+    return r.dot(d1);
+}
+
+// The root of f in [lo, hi], where f(lo) <= 0 <= f(hi) (a minimum of the distance): Newton's
+// method, with bisection whenever a step would leave the bracket.
+double refine(const PiecewiseCurve& c, int segment, const Vec3& q, double lo, double hi, const Vec3& mask)
+{
+    double t = 0.5 * (lo + hi);
     for (int i = 0; i < newtonSteps; ++i) {
-        const Vec3 r = (c.point(segment, t) - q).cwiseProduct(mask);
-        const Vec3 d1 = c.derivative(segment, t).cwiseProduct(mask);
-        const double f = r.dot(d1);
-        const double df = d1.squaredNorm() + r.dot(c.secondDerivative(segment, t).cwiseProduct(mask));
+        double df = 0.0;
+        const double f = slope(c, segment, q, t, mask, &df);
+        if (f == 0.0)
+            return t;
+        (f < 0.0 ? lo : hi) = t;
+        double next = t - f / df;
+        if (!(df > 0.0) || !(next > lo && next < hi))
+            next = 0.5 * (lo + hi);
+        if (std::abs(next - t) < 1e-15 || hi - lo < 1e-15)
+            return next;
+        t = next;
+    }
+    return t;
+}
+
+// Plain Newton from t, kept in [0, 1], for a minimum no sign change brackets.
+double polish(const PiecewiseCurve& c, int segment, const Vec3& q, double t, const Vec3& mask)
+{
+    for (int i = 0; i < 12; ++i) {
+        double df = 0.0;
+        const double f = slope(c, segment, q, t, mask, &df);
         if (!(df > 0.0))
             break;
         const double next = std::clamp(t - f / df, 0.0, 1.0);
@@ -67,15 +99,22 @@ std::optional<CurvePosition> nearestPoint(const PiecewiseCurve& curve, const Vec
     for (int s = 0; s < segments; ++s) {
         if (hullDistance(curve.segmentPieces(s), query, mask) >= best.distance)
             continue;
-        double sampled[samplesPerSegment];
-        for (int k = 0; k < samplesPerSegment; ++k)
-            sampled[k] = (curve.point(s, k / double(samplesPerSegment - 1)) - query).cwiseProduct(mask).squaredNorm();
+        const double step = 1.0 / double(samplesPerSegment - 1);
+        double f[samplesPerSegment], d[samplesPerSegment];
         for (int k = 0; k < samplesPerSegment; ++k) {
-            const bool localMin = (k == 0 || sampled[k] <= sampled[k - 1]) &&
-                                  (k == samplesPerSegment - 1 || sampled[k] <= sampled[k + 1]);
-            if (localMin)
-                consider(curve, s, query, refine(curve, s, query, k / double(samplesPerSegment - 1), mask), mask, best);
+            const double t = k == samplesPerSegment - 1 ? 1.0 : k * step;
+            f[k] = slope(curve, s, query, t, mask, nullptr);
+            d[k] = (curve.point(s, t) - query).cwiseProduct(mask).squaredNorm();
         }
+        for (int k = 1; k < samplesPerSegment; ++k) {
+            const double t = k == samplesPerSegment - 1 ? 1.0 : k * step;
+            if (f[k - 1] <= 0.0 && f[k] >= 0.0 && !(f[k - 1] == 0.0 && f[k] == 0.0))
+                consider(curve, s, query, refine(curve, s, query, t - step, t, mask), mask, best);
+            // a minimum and a maximum between two samples (near a cusp) hide from the signs
+            else if (k + 1 < samplesPerSegment && d[k] <= d[k - 1] && d[k] <= d[k + 1])
+                consider(curve, s, query, polish(curve, s, query, t, mask), mask, best);
+        }
+        consider(curve, s, query, 1.0, mask, best);
     }
     return best;
 }

@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 using namespace curves::engine;
 using curves::test::buildOrFail;
@@ -280,6 +281,24 @@ private slots:
         QVERIFY(std::abs(nearestPoint(curve, Vec3(4, 1, 3), 1)->distance - 47.0) < 1e-9);
         QVERIFY(std::abs(nearestPoint(curve, Vec3(4, 1, 3), 1)->point.x() - 4.0) < 1e-9);
         QVERIFY(std::abs(nearestPoint(curve, Vec3(4, 1, 3), 0)->distance - std::hypot(1.0, 47.0)) < 1e-9);
+    }
+
+    // Points on looping Hermite curves (long random tangents make tight bends and near-cusps,
+    // where plain Newton from a coarse sample stalled on a neighbouring stationary point): each
+    // point of the curve is found on it.
+    void nearestPointFindsEveryPointOfALoopingCurve()
+    {
+        std::mt19937_64 rng(7);
+        for (int k = 0; k < 200; ++k) {
+            const PiecewiseCurve curve = buildOrFail(curves::test::randomSpec(rng, CurveKind::Hermite, false, 10, k % 2 ? 3 : 2));
+            for (int s = 0; s < curve.segmentCount(); ++s)
+                for (double t : {0.0, 0.21, 0.5, 0.83, 1.0}) {
+                    const auto found = nearestPoint(curve, curve.point(s, t));
+                    QVERIFY(found);
+                    QVERIFY2(found->distance < 1e-9, qPrintable(QStringLiteral("curve %1, segment %2, t %3: %4 away")
+                                                                    .arg(k).arg(s).arg(t).arg(found->distance)));
+                }
+        }
     }
 
     void flattenedPolylineStaysWithinTolerance()
