@@ -1,5 +1,6 @@
 # The spline engine: plain C++20 over Eigen, no Qt (a test and the check below enforce it).
 add_library(curves_engine STATIC
+    affine_map.cpp
     bezier.cpp
     analysis.cpp
     bounds.cpp
@@ -21,6 +22,7 @@ add_library(curves_engine STATIC
     polynomial.cpp
     polynomial_pieces.cpp
     spec_error.cpp
+    split_join.cpp
     validate.cpp
     view_orientation.cpp
 )

@@ -13,6 +13,8 @@ foreach(test
         tst_polynomial
         tst_sampling
         tst_view_orientation
-        tst_continuity)
+        tst_continuity
+        tst_affine_map
+        tst_split_join)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::engine)
 endforeach()
