@@ -18,10 +18,19 @@ Selection::Selection(const Document& document, QObject* parent) : QObject(parent
         // a new document: nothing of the old selection survives, and everyone hears of it
         m_current = m_document.curveCount() > 0 ? m_document.curveAt(0).id : CurveId{};
         m_points.clear();
+        m_curves.clear();
+        if (m_current.isValid())
+            m_curves.push_back(m_current);
         emit currentCurveChanged(m_current);
         emit pointsSelectionChanged();
+        emit curvesSelectionChanged();
     });
     connect(&document, &Document::curveRemoved, this, [this](CurveId id, int row) {
+        if (std::find(m_curves.begin(), m_curves.end(), id) != m_curves.end()) {
+            std::vector<CurveId> kept = m_curves;
+            kept.erase(std::find(kept.begin(), kept.end(), id));
+            setCurves(std::move(kept));
+        }
         if (id != m_current)
             return;
         const int count = m_document.curveCount();
@@ -43,6 +52,41 @@ void Selection::setCurrentCurve(CurveId id)
     m_points.clear();
     emit currentCurveChanged(id);
     emit pointsSelectionChanged();
+    // a new current curve outside the whole-curve selection replaces it
+    if (std::find(m_curves.begin(), m_curves.end(), id) == m_curves.end())
+        setCurves(id.isValid() ? std::vector<CurveId>{id} : std::vector<CurveId>{});
+}
+
+void Selection::setCurves(std::vector<CurveId> inDocumentOrder)
+{
+    if (inDocumentOrder == m_curves)
+        return;
+    m_curves = std::move(inDocumentOrder);
+    emit curvesSelectionChanged();
+}
+
+void Selection::selectCurves(std::vector<CurveId> ids)
+{
+    std::vector<CurveId> ordered;
+    for (int row = 0; row < m_document.curveCount(); ++row)
+        if (const CurveId id = m_document.curveAt(row).id; std::find(ids.begin(), ids.end(), id) != ids.end())
+            ordered.push_back(id);
+    const bool keepCurrent = std::find(ordered.begin(), ordered.end(), m_current) != ordered.end();
+    setCurves(ordered);
+    if (!keepCurrent && !ordered.empty())
+        setCurrentCurve(ordered.front());
+}
+
+void Selection::toggleCurve(CurveId id)
+{
+    std::vector<CurveId> ids = m_curves;
+    if (const auto at = std::find(ids.begin(), ids.end(), id); at != ids.end())
+        ids.erase(at);
+    else
+        ids.push_back(id);
+    if (ids.empty())
+        return;  // the last selected curve stays: there is always a current curve to work on
+    selectCurves(std::move(ids));
 }
 
 bool Selection::isSelected(int index) const

@@ -1,5 +1,6 @@
 #pragma once
-// What the user has selected: the current curve and a set of its points. Selection is not an
+// What the user has selected: the current curve, a set of its points, and curves selected as
+// wholes (rows of the Curves panel, Ctrl+click on the canvas) for commands on several curves. Selection is not an
 // edit (it never enters the undo stack), as in CAD programs. It follows the document: points
 // inserted or removed shift the selected indices, and a removed curve drops out.
 
@@ -30,18 +31,28 @@ public:
     void selectAllPoints();
     void clearPoints();
 
+    // Whole curves, in document order; the current curve is one of them unless none is selected.
+    [[nodiscard]] const std::vector<CurveId>& curves() const noexcept { return m_curves; }
+    // Replaces them (ids of missing curves are dropped); the current curve stays current if among
+    // them, else the first becomes current.
+    void selectCurves(std::vector<CurveId> ids);
+    void toggleCurve(CurveId id);
+
 signals:
     void currentCurveChanged(curves::model::CurveId id);
     void pointsSelectionChanged();
+    void curvesSelectionChanged();
 
 private:
     void onPointsInserted(CurveId id, int first, int count);
     void onPointsRemoved(CurveId id, int first, int count);
     void setPoints(std::vector<int> sortedUnique);
+    void setCurves(std::vector<CurveId> inDocumentOrder);
 
     const Document& m_document;
     CurveId m_current;
     std::vector<int> m_points;
+    std::vector<CurveId> m_curves;
 };
 
 }  // namespace curves::model

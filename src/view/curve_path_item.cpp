@@ -205,8 +205,8 @@ void CurvePathItem::updateCombMax()
 double CurvePathItem::strokePadding() const
 {
     const model::CurveData* data = m_document.curve(m_id);
-    // the stroke is at least two pixels wide on screen, whatever its width in the document
-    return std::max(data ? data->style.width : 0.0, 3.0 * m_pixel);
+    // room for the stroke (at least two pixels on screen) and the selection halo (seven)
+    return std::max(data ? data->style.width : 0.0, 4.0 * m_pixel);
 }
 
 void CurvePathItem::changed(const QRectF& dirty, bool whole)
@@ -295,6 +295,14 @@ void CurvePathItem::setCurrent(bool current)
     update();
 }
 
+void CurvePathItem::setHighlighted(bool on)
+{
+    if (on == m_highlighted)
+        return;
+    m_highlighted = on;
+    update();
+}
+
 QRectF CurvePathItem::boundingRect() const
 {
     return m_bounds;
@@ -353,6 +361,16 @@ void CurvePathItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* opt
     detailPen.setCosmetic(pen.isCosmetic());
     detailPen.setJoinStyle(Qt::BevelJoin);
     detailPen.setCapStyle(Qt::FlatCap);
+    if (m_highlighted) {
+        QPen halo(QColor(0, 120, 215, 90), 7.0);
+        halo.setCosmetic(true);
+        halo.setCapStyle(Qt::RoundCap);
+        halo.setJoinStyle(Qt::RoundJoin);
+        painter->setPen(halo);
+        for (const Chunk& c : m_chunks)
+            if (exposed.intersects(inflated(c.bounds, reach)))
+                c.detail.isEmpty() ? painter->drawPath(c.path) : painter->drawPolyline(c.detail);
+    }
     for (const Chunk& c : m_chunks) {
         if (!exposed.intersects(inflated(c.bounds, reach)))
             continue;

@@ -35,6 +35,7 @@ public:
     void setShowComb(bool show);
     void setCombScale(double scale);  // needle length per unit curvature (document units squared)
     void setCurrent(bool current);
+    void setHighlighted(bool on);  // one of several whole curves selected: a blue halo under the stroke
     void setPixelSize(double sceneUnitsPerPixel);  // the view's zoom: detail, comb density, hairlines
 
     // Largest |curvature| among the comb's needles (0 while the comb is hidden).
@@ -85,6 +86,7 @@ private:
     bool m_showPolygon = false;
     bool m_showComb = false;
     bool m_current = false;
+    bool m_highlighted = false;
     double m_pixel = 1.0;
     double m_combScale = 1.0;
     double m_combMax = 0.0;

@@ -13,6 +13,7 @@
 #include <QGraphicsView>
 #include <QKeyEvent>
 
+#include <algorithm>
 #include <cmath>
 
 namespace curves::view {
@@ -98,6 +99,7 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
             m_marks->refresh();
     });
     connect(&selection, &model::Selection::currentCurveChanged, this, &CurveScene::onCurrentCurveChanged);
+    connect(&selection, &model::Selection::curvesSelectionChanged, this, &CurveScene::highlightSelectedCurves);
     connect(&selection, &model::Selection::pointsSelectionChanged, this, [this] { m_handles->update(); });
     rebuildItems();
 }
@@ -133,6 +135,8 @@ void CurveScene::addItem(model::CurveId id)
     item->setShowComb(m_showComb);
     item->setVisible(m_document.curve(id)->visible);
     item->setCurrent(id == m_selection.currentCurve());
+    const auto& chosen = m_selection.curves();
+    item->setHighlighted(chosen.size() > 1 && std::find(chosen.begin(), chosen.end(), id) != chosen.end());
     item->setPixelSize(m_pixel);
     QGraphicsScene::addItem(item);
     m_items.emplace(id, item);
@@ -151,6 +155,14 @@ void CurveScene::onCurrentCurveChanged(model::CurveId id)
         item->setCurrent(curve == id);
     m_handles->setCurve(id);
     m_marks->setCurve(id);
+}
+
+void CurveScene::highlightSelectedCurves()
+{
+    const std::vector<model::CurveId>& chosen = m_selection.curves();
+    const bool several = chosen.size() > 1;
+    for (auto& [curve, item] : m_items)
+        item->setHighlighted(several && std::find(chosen.begin(), chosen.end(), curve) != chosen.end());
 }
 
 void CurveScene::setTool(Tool tool)
@@ -439,7 +451,10 @@ void CurveScene::mousePressEvent(QGraphicsSceneMouseEvent* event)
         return;
     }
     if (auto hit = curveAt(pos)) {
-        m_selection.setCurrentCurve(hit->id);
+        if (event->modifiers() & Qt::ControlModifier)
+            m_selection.toggleCurve(hit->id);  // several whole curves, as in the Curves panel
+        else
+            m_selection.setCurrentCurve(hit->id);
         event->accept();
         return;
     }

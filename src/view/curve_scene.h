@@ -115,6 +115,7 @@ private:
     void fitCombScale(bool exactly);
     void restack();
     void onCurrentCurveChanged(model::CurveId id);
+    void highlightSelectedCurves();
     [[nodiscard]] QPointF snapped(const QPointF& scenePos, Qt::KeyboardModifiers modifiers) const;
     void beginHandleDrag(const HandleRef& handle, const QPointF& pos, Qt::KeyboardModifiers modifiers);
     void refuseDrag(const model::CurveData& curve);

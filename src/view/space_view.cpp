@@ -356,7 +356,9 @@ void SpaceView::mouseReleaseEvent(QMouseEvent* event)
                         "here they are selected and moved"));
     } else if (m_gesture == Gesture::Click) {
         // a click, not an orbit: pick a curve, or clear the points' selection
-        if (const model::CurveId hit = curveAt(event->position()); hit.isValid())
+        if (const model::CurveId hit = curveAt(event->position()); hit.isValid() && (event->modifiers() & Qt::ControlModifier))
+            m_selection.toggleCurve(hit);
+        else if (hit.isValid())
             m_selection.setCurrentCurve(hit);
         else if (!(event->modifiers() & (Qt::ShiftModifier | Qt::ControlModifier)))
             m_selection.clearPoints();

@@ -69,6 +69,37 @@ private slots:
         doc.reset({});
         QVERIFY(!s.currentCurve().isValid());
     }
+
+    // Whole curves: in document order, the current one among them, following removals; a new
+    // current curve outside them replaces them; the last one cannot be toggled off.
+    void wholeCurvesForCommandsOnSeveral()
+    {
+        Selection s(doc);
+        const CurveId a = doc.curveAt(0).id, b = doc.curveAt(1).id;
+        s.setCurrentCurve(b);
+        QCOMPARE(s.curves(), (std::vector<CurveId>{b}));
+        QSignalSpy spy(&s, &Selection::curvesSelectionChanged);
+        s.toggleCurve(a);
+        QCOMPARE(s.curves(), (std::vector<CurveId>{a, b}));
+        QCOMPARE(s.currentCurve(), b);
+        s.toggleCurve(b);  // the current one leaves: the other becomes current
+        QCOMPARE(s.curves(), (std::vector<CurveId>{a}));
+        QCOMPARE(s.currentCurve(), a);
+        s.toggleCurve(a);
+        QCOMPARE(s.curves(), (std::vector<CurveId>{a}));
+        s.selectCurves({b, a, CurveId{999}});
+        QCOMPARE(s.curves(), (std::vector<CurveId>{a, b}));
+        QCOMPARE(spy.count(), 3);
+        editor.removeCurves({a});
+        QCOMPARE(s.curves(), (std::vector<CurveId>{b}));
+        QCOMPARE(s.currentCurve(), b);
+        doc.undoStack().undo();
+        s.selectCurves({a, b});
+        s.setCurrentCurve(b);  // among them: they stay
+        QCOMPARE(s.curves().size(), std::size_t(2));
+        doc.reset({});
+        QVERIFY(s.curves().empty());
+    }
 };
 
 QTEST_GUILESS_MAIN(SelectionTest)

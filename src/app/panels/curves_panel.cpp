@@ -4,14 +4,18 @@
 #include "model/kind_names.h"
 
 #include <QEvent>
+#include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QListView>
 #include <QMenu>
+#include <QScopedValueRollback>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QStyledItemDelegate>
 #include <QToolButton>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace curves::app {
 
@@ -111,7 +115,7 @@ CurvesPanel::CurvesPanel(model::Document& document, model::Editor& editor, model
     m_list->setModel(m_model);
     m_list->setItemDelegate(new CurveRowDelegate(m_list));
     m_list->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
-    m_list->setSelectionMode(QAbstractItemView::SingleSelection);
+    m_list->setSelectionMode(QAbstractItemView::ExtendedSelection);  // several curves for Transform, Join, Delete
     m_list->setUniformItemSizes(true);
     m_add = button(tr("+"), tr("Add a curve"), this);
     m_add->setPopupMode(QToolButton::InstantPopup);
@@ -121,7 +125,7 @@ CurvesPanel::CurvesPanel(model::Document& document, model::Editor& editor, model
             m_selection.setCurrentCurve(m_editor.addCurve(kind));
         });
     m_add->setMenu(kinds);
-    m_remove = button(tr("−"), tr("Delete the selected curve"), this);
+    m_remove = button(tr("−"), tr("Delete the selected curves"), this);
     m_up = button(tr("▲"), tr("Move the curve up (drawn earlier)"), this);
     m_down = button(tr("▼"), tr("Move the curve down (drawn later, on top)"), this);
     auto* buttons = new QHBoxLayout;
@@ -134,7 +138,7 @@ CurvesPanel::CurvesPanel(model::Document& document, model::Editor& editor, model
     layout->addWidget(m_list);
     layout->addLayout(buttons);
 
-    connect(m_remove, &QToolButton::clicked, this, [this] { m_editor.removeCurves({m_selection.currentCurve()}); });
+    connect(m_remove, &QToolButton::clicked, this, [this] { m_editor.removeCurves(m_selection.curves()); });
     connect(m_up, &QToolButton::clicked, this, [this] {
         m_editor.moveCurve(m_selection.currentCurve(), m_document.rowOf(m_selection.currentCurve()) - 1);
     });
@@ -142,10 +146,25 @@ CurvesPanel::CurvesPanel(model::Document& document, model::Editor& editor, model
         m_editor.moveCurve(m_selection.currentCurve(), m_document.rowOf(m_selection.currentCurve()) + 1);
     });
     connect(m_list->selectionModel(), &QItemSelectionModel::currentChanged, this, [this](const QModelIndex& index) {
-        if (index.isValid())
+        // with Ctrl or Shift the rows' selection changes next, and says which curves (and the current)
+        if (index.isValid() && !m_syncing && !(QGuiApplication::keyboardModifiers() & (Qt::ControlModifier | Qt::ShiftModifier)))
             m_selection.setCurrentCurve(m_model->idAt(index.row()));
     });
+    connect(m_list->selectionModel(), &QItemSelectionModel::selectionChanged, this, [this] {
+        if (m_syncing)
+            return;
+        std::vector<model::CurveId> ids;
+        for (const QModelIndex& index : m_list->selectionModel()->selectedRows())
+            ids.push_back(m_model->idAt(index.row()));
+        if (ids.empty())
+            return;
+        const model::CurveId current = m_model->idAt(m_list->currentIndex().row());
+        m_selection.selectCurves(std::move(ids));
+        if (std::find(m_selection.curves().begin(), m_selection.curves().end(), current) != m_selection.curves().end())
+            m_selection.setCurrentCurve(current);
+    });
     connect(&selection, &model::Selection::currentCurveChanged, this, &CurvesPanel::syncCurrentRow);
+    connect(&selection, &model::Selection::curvesSelectionChanged, this, &CurvesPanel::syncCurrentRow);
     connect(m_model, &QAbstractItemModel::rowsInserted, this, &CurvesPanel::syncCurrentRow);
     connect(m_model, &QAbstractItemModel::rowsRemoved, this, &CurvesPanel::syncCurrentRow);
     connect(m_model, &QAbstractItemModel::rowsMoved, this, &CurvesPanel::syncCurrentRow);
@@ -155,9 +174,18 @@ CurvesPanel::CurvesPanel(model::Document& document, model::Editor& editor, model
 
 void CurvesPanel::syncCurrentRow()
 {
-    const QModelIndex index = m_model->indexOf(m_selection.currentCurve());
-    if (index != m_list->currentIndex())
-        m_list->selectionModel()->setCurrentIndex(index, QItemSelectionModel::ClearAndSelect);
+    // the list shows the selection's whole curves, with the current curve as its current row
+    const QScopedValueRollback guard(m_syncing, true);
+    QItemSelection rows;
+    for (model::CurveId id : m_selection.curves())
+        if (const QModelIndex index = m_model->indexOf(id); index.isValid())
+            rows.select(index, index);
+    QItemSelectionModel* model = m_list->selectionModel();
+    if (rows != model->selection())
+        model->select(rows, QItemSelectionModel::ClearAndSelect);
+    const QModelIndex current = m_model->indexOf(m_selection.currentCurve());
+    if (current != m_list->currentIndex())
+        model->setCurrentIndex(current, QItemSelectionModel::NoUpdate);
     updateButtons();
 }
 

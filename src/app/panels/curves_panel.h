@@ -31,6 +31,7 @@ private:
     model::CurveListModel* m_model;
     QListView* m_list;
     QToolButton *m_add, *m_remove, *m_up, *m_down;
+    bool m_syncing = false;  // the list follows the selection: its signals are not the user's
 };
 
 }  // namespace curves::app
