@@ -16,11 +16,13 @@ add_library(curves_app STATIC
     main_window_menus.cpp
     main_window_views.cpp
     main_window_recovery.cpp
+    main_window_shapes.cpp
     preferences_dialog.cpp
     print_drawing.cpp
     project_loading.cpp
     recovery_dialog.cpp
     shortcuts.cpp
+    transform_dialog.cpp
     panels/curves_panel.cpp
     panels/equations_panel.cpp
     panels/points_panel.cpp

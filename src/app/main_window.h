@@ -116,6 +116,23 @@ private:
     void copyCurrentCurve();
     void pasteCurves();
     void deleteSelection();
+    // main_window_shapes.cpp
+    struct TransformTarget {
+        std::vector<model::CurveId> curves;  // whole curves, or
+        model::CurveId pointsOf;             // the curve whose `points` move
+        std::vector<int> points;
+        bool spatial = false;                // a 3-D curve among them
+        engine::Vec3 centre = engine::Vec3::Zero();
+    };
+    [[nodiscard]] TransformTarget transformTarget() const;
+    void connectShapeActions();
+    void transformDialog(int mode);
+    void applyTransform(const engine::AffineMap& map, const QString& description);
+    void flip(bool horizontally);
+    void duplicateSelection();
+    void splitAtSelectedPoint();
+    void joinSelectedCurves();
+    void reportSplit(const QString& name, const std::optional<model::Editor::SplitOutcome>& outcome);
     // main_window_files.cpp
     void newDocument();
     void openDialog();

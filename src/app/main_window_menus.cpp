@@ -108,11 +108,12 @@ void MainWindow::connectActions()
     connect(ui.actionRevert, &QAction::triggered, this, &MainWindow::revertToSaved);
     connect(ui.actionRecover, &QAction::triggered, this, [this] { offerRecovery(true); });
     connectViewActions();
+    connectShapeActions();
     connect(ui.actionClosed, &QAction::triggered, this, [this](bool on) { m_editor.setClosed(m_selection->currentCurve(), on); });
     connect(ui.actionConvertToBezier, &QAction::triggered, this,
             [this] { m_editor.convertKind(m_selection->currentCurve(), engine::CurveKind::Bezier); });
     connect(ui.actionReverse, &QAction::triggered, this, [this] { m_editor.reverse(m_selection->currentCurve()); });
-    connect(ui.actionDeleteCurve, &QAction::triggered, this, [this] { m_editor.removeCurves({m_selection->currentCurve()}); });
+    connect(ui.actionDeleteCurve, &QAction::triggered, this, [this] { m_editor.removeCurves(m_selection->curves()); });
     connect(ui.actionAbout, &QAction::triggered, this, [this] { showAbout(this); });
     connect(ui.actionShortcuts, &QAction::triggered, this, [this] { showShortcuts(this); });
     connect(ui.actionFileFormat, &QAction::triggered, this, [this] { showFileFormat(this); });
@@ -192,6 +193,12 @@ void MainWindow::updateActions()
         a->setChecked(c && a->data().toInt() == int(c->spec.kind));
     m_ui->actionSelectAll->setEnabled(c != nullptr);
     m_ui->actionDelete->setEnabled(c != nullptr);
+    m_ui->menuTransform->setEnabled(c != nullptr);
+    for (QAction* a : m_ui->menuTransform->actions())
+        a->setEnabled(c != nullptr);
+    m_ui->actionDuplicate->setEnabled(c != nullptr);
+    m_ui->actionSplit->setEnabled(editable && m_selection->points().size() == 1);
+    m_ui->actionJoin->setEnabled(m_selection->curves().size() == 2);
 }
 
 void MainWindow::deleteSelection()
@@ -254,12 +261,25 @@ void MainWindow::showContextMenu(const QPoint& screenPos, model::CurveId curve, 
     if (c && point >= 0) {
         menu.addAction(m_ui->actionDelete);
         menu.addAction(m_ui->actionSelectAll);
+        menu.addSeparator();
+        QAction* split = menu.addAction(tr("Split at This Point"), this, [this, curve, point, name = c->name] {
+            reportSplit(name, m_editor.splitAtPoint(curve, point));
+        });
+        split->setEnabled(!c->locked);
+        menu.addMenu(m_ui->menuTransform);
     } else if (c) {
         QAction* insert = menu.addAction(tr("Insert Point Here"), this, [this, curve, segment, t] {
             if (auto index = m_editor.insertPointOnCurve(curve, segment, t))
                 m_selection->selectPoints({*index});
         });
         insert->setEnabled(!c->locked && segment >= 0);
+        QAction* split = menu.addAction(tr("Split Here"), this, [this, curve, segment, t, name = c->name] {
+            reportSplit(name, m_editor.splitAtPlace(curve, segment, t));
+        });
+        split->setEnabled(!c->locked && segment >= 0);
+        menu.addAction(m_ui->actionJoin);
+        menu.addAction(m_ui->actionDuplicate);
+        menu.addMenu(m_ui->menuTransform);
         menu.addMenu(m_ui->menuKind);
         menu.addAction(m_ui->actionClosed);
         menu.addAction(m_ui->actionConvertToBezier);

@@ -7,6 +7,7 @@ add_library(curves_model STATIC
     editor.cpp
     editor_points.cpp
     editor_properties.cpp
+    editor_shapes.cpp
     kind_names.cpp
     point_drag.cpp
     project.cpp

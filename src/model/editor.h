@@ -5,6 +5,8 @@
 // once when it ends; a slider asks for beginGesture() once and passes the id with every step, so
 // its moves merge into one undo step.
 
+#include "engine/affine_map.h"
+#include "engine/split_join.h"
 #include "model/document.h"
 
 #include <memory>
@@ -54,6 +56,31 @@ public:
     bool setDimension(CurveId id, int dimension);
     bool reverse(CurveId id);
 
+    // whole-curve edits (editor_shapes.cpp), each one undo step named `text` or after the curve
+    enum class WhenReshaped { ConvertToBezier, TransformPoints };
+    struct TransformOutcome {
+        int transformed = 0, converted = 0, skipped = 0;  // skipped: locked, or graphs the map would break
+    };
+    // Whole curves under `map`. A curve whose kind the map would reshape (mapFit() Reshapes) is
+    // converted to Bézier first or has only its points mapped, as `reshaped` says; a graph the
+    // map would break is converted first, or skipped when converting was not asked for.
+    TransformOutcome transformCurves(const std::vector<CurveId>& ids, const engine::AffineMap& map, const QString& text,
+                                     WhenReshaped reshaped);
+    // Points of one curve (Hermite tangents and a Bézier anchor's handles turn with them).
+    bool transformPoints(CurveId id, std::vector<int> indices, const engine::AffineMap& map, const QString& text);
+    // The curve cut at a point or a place: the first part stays this curve, the others follow it in
+    // the list as "<name> part 2". Nothing when it cannot be cut there.
+    struct SplitOutcome {
+        std::vector<CurveId> parts;
+        engine::SplitResult::Fidelity fidelity = engine::SplitResult::Fidelity::Exact;
+    };
+    std::optional<SplitOutcome> splitAtPoint(CurveId id, int index);
+    std::optional<SplitOutcome> splitAtPlace(CurveId id, int segment, double t);
+    // Two open curves of one kind into the first, by their nearest ends (graphs in x order); the
+    // second goes. False, with `why`, when they cannot join.
+    bool joinCurves(CurveId first, CurveId second, QString* why = nullptr);
+    std::vector<CurveId> duplicateCurves(const std::vector<CurveId>& ids, const engine::Vec3& offset);
+
     // "Curve 3": the first such name no curve has yet
     [[nodiscard]] QString nextCurveName() const;
     // "Leaf copy", or "Leaf copy 2" when that is taken
@@ -61,6 +88,8 @@ public:
 
 private:
     [[nodiscard]] bool nameTaken(const QString& name) const;
+    [[nodiscard]] QString partName(const QString& name, int part) const;  // "Leaf part 2"
+    std::optional<SplitOutcome> applySplit(CurveId id, engine::SplitResult split);
     [[nodiscard]] const CurveData* editable(CurveId id) const;  // null if missing or locked
     [[nodiscard]] QString curveName(CurveId id) const;
 

@@ -1,0 +1,290 @@
+// The shape commands through the window (issue 12): Transform's dialog from its shortcut (rotate,
+// move points, scale that asks before reshaping a chordal spline), Flip, Duplicate, Split at a
+// selected point and from the curve's context menu, Join of two curves Ctrl+clicked on the
+// canvas; each one undo step.
+
+#include "support/gui_support.h"
+
+#include "app/panels/curves_panel.h"
+#include "app/transform_dialog.h"
+#include "engine/analysis.h"
+
+#include <QCheckBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QListView>
+#include <QMenu>
+#include <QPushButton>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTest>
+
+#include <numbers>
+
+using namespace curves;
+using engine::CurveKind;
+using engine::Vec3;
+
+namespace {
+
+// Fills the next Transform dialog with `fill`, then presses Apply.
+void inNextTransformDialog(std::function<void(app::TransformDialog&)> fill)
+{
+    test::whenModal([](QWidget* w) { return qobject_cast<app::TransformDialog*>(w) != nullptr; },
+                    [fill = std::move(fill)](QWidget* w) {
+                        auto* dialog = static_cast<app::TransformDialog*>(w);
+                        fill(*dialog);
+                        dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+                    });
+}
+
+void setField(QWidget& dialog, const char* name, double value)
+{
+    dialog.findChild<QDoubleSpinBox*>(QLatin1String(name))->setValue(value);
+}
+
+void press(app::MainWindow& w, const char* action)
+{
+    QTest::keySequence(&w, test::action(w, action)->shortcut());
+}
+
+// The centre of a curve's tight bounding box.
+Vec3 centreOf(app::MainWindow& w, model::CurveId id)
+{
+    const engine::Box box = engine::boundingBox(*w.document().solved(id));
+    return 0.5 * (box.min + box.max);
+}
+
+double farthestFrom(const engine::PiecewiseCurve& a, const engine::AffineMap& map, const engine::PiecewiseCurve& b)
+{
+    double worst = 0.0;
+    for (int s = 0; s < a.segmentCount(); ++s)
+        for (double t : {0.0, 0.3, 0.7}) {
+            const Vec3 p = map(a.point(s, t));
+            worst = std::max(worst, engine::nearestPoint(b, p)->distance);
+        }
+    return worst;
+}
+
+}  // namespace
+
+class ShapesTest : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void rotateTheCurrentCurve()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto id = w->editor().addCurve(CurveKind::Natural, {{0, 0, 0}, {10, 8, 0}, {20, -3, 0}, {30, 5, 0}});
+        w->selection().setCurrentCurve(id);
+        const engine::CurveSpec before = w->document().curve(id)->spec;
+        const Vec3 centre = centreOf(*w, id);
+        const int steps = w->document().undoStack().count();
+        inNextTransformDialog([](app::TransformDialog& d) {
+            QCOMPARE(d.mode(), app::TransformDialog::Mode::Rotate);
+            setField(d, "rotateAngle", 90.0);
+        });
+        press(*w, "actionRotate");
+        const engine::AffineMap turn = engine::rotation(std::numbers::pi / 2, centre);
+        const engine::CurveSpec& after = w->document().curve(id)->spec;
+        for (std::size_t i = 0; i < before.points.size(); ++i)
+            QVERIFY((after.points[i] - turn(before.points[i])).norm() < 1e-12);
+        QCOMPARE(w->document().undoStack().count(), steps + 1);
+        QVERIFY(w->statusBar()->currentMessage().startsWith(QStringLiteral("Rotate by 90°")));
+        w->document().undoStack().undo();
+        QCOMPARE(w->document().curve(id)->spec, before);
+        test::closeWindow(w);
+    }
+
+    void moveSelectedPointsOnly()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto id = w->editor().addCurve(CurveKind::CatmullRom, {{0, 0, 0}, {10, 8, 0}, {20, -3, 0}, {30, 5, 0}});
+        w->selection().setCurrentCurve(id);
+        w->selection().selectPoints({1, 2});
+        inNextTransformDialog([](app::TransformDialog& d) {
+            setField(d, "moveX", 5.0);
+            setField(d, "moveY", -2.5);
+        });
+        press(*w, "actionMove");
+        const auto& p = w->document().curve(id)->spec.points;
+        QCOMPARE(p[0], Vec3(0, 0, 0));
+        QCOMPARE(p[1], Vec3(15, 5.5, 0));
+        QCOMPARE(p[2], Vec3(25, -5.5, 0));
+        QCOMPARE(p[3], Vec3(30, 5, 0));
+        test::closeWindow(w);
+    }
+
+    // A centripetal Catmull-Rom stretched in x alone: the window says why it would reshape and
+    // converts to Bézier first, so the stretched curve is exactly the old one stretched.
+    void stretchingAChordalSplineAsksFirst()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto id = w->editor().addCurve(CurveKind::CatmullRom, {{0, 0, 0}, {10, 8, 0}, {20, -3, 0}, {30, 5, 0}});
+        w->selection().setCurrentCurve(id);
+        const engine::PiecewiseCurve original = *w->document().solved(id);
+        const Vec3 centre = centreOf(*w, id);
+        const int steps = w->document().undoStack().count();
+        QString question;
+        inNextTransformDialog([&question](app::TransformDialog& d) {
+            d.setMode(app::TransformDialog::Mode::Scale);
+            d.findChild<QCheckBox*>(QStringLiteral("scaleUniform"))->setChecked(false);
+            setField(d, "scaleX", 2.0);
+            setField(d, "scaleY", 1.0);
+            test::whenModal([](QWidget* m) { return m->objectName() == QStringLiteral("transformQuestion"); },
+                            [&question](QWidget* m) {
+                                question = static_cast<QMessageBox*>(m)->text();
+                                m->findChild<QPushButton*>(QStringLiteral("convertButton"))->click();
+                            });
+        });
+        press(*w, "actionScale");
+        QVERIFY2(question.contains(QStringLiteral("centripetal knots")), qPrintable(question));
+        const model::CurveData* c = w->document().curve(id);
+        QCOMPARE(c->spec.kind, CurveKind::Bezier);
+        const engine::AffineMap stretch = engine::scaling(Vec3(2, 1, 1), centre);
+        QVERIFY(farthestFrom(original, stretch, *w->document().solved(id)) < 1e-9);
+        QCOMPARE(w->document().undoStack().count(), steps + 1);  // conversion and scale: one step
+        w->document().undoStack().undo();
+        QCOMPARE(w->document().curve(id)->spec.kind, CurveKind::CatmullRom);
+        test::closeWindow(w);
+    }
+
+    void flipAndDuplicate()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto id = w->editor().addCurve(CurveKind::Bezier, {{0, 0, 0}, {3, 4, 0}, {9, 4, 0}, {12, 0, 0}});
+        w->selection().setCurrentCurve(id);
+        press(*w, "actionFlipHorizontal");
+        // mirrored left to right about x = 6: the first anchor is now at x = 12
+        QCOMPARE(w->document().curve(id)->spec.points[0], Vec3(12, 0, 0));
+        QCOMPARE(w->document().curve(id)->spec.points[1], Vec3(9, 4, 0));
+        press(*w, "actionFlipVertical");
+        // and top to bottom about the middle of its height, y = 1.5 (the curve rises to 3)
+        QVERIFY(std::abs(w->document().curve(id)->spec.points[0].y() - 3.0) < 1e-12);
+        QVERIFY(std::abs(w->document().curve(id)->spec.points[1].y() + 1.0) < 1e-12);
+        const int count = w->document().curveCount();
+        press(*w, "actionDuplicate");
+        QCOMPARE(w->document().curveCount(), count + 1);
+        const model::CurveData& copy = w->document().curveAt(w->document().rowOf(id) + 1);
+        QCOMPARE(copy.name, w->document().curve(id)->name + QStringLiteral(" copy"));
+        const double step = w->scene()->gridStep();
+        QCOMPARE(copy.spec.points[0], w->document().curve(id)->spec.points[0] + Vec3(step, -step, 0));
+        QCOMPARE(w->selection().currentCurve(), copy.id);
+        test::closeWindow(w);
+    }
+
+    void splitAtTheSelectedPoint()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto id = w->editor().addCurve(
+            CurveKind::Bezier, {{0, 0, 0}, {3, 4, 0}, {9, 4, 0}, {12, 0, 0}, {15, -4, 0}, {21, -4, 0}, {24, 0, 0}});
+        w->selection().setCurrentCurve(id);
+        const QString name = w->document().curve(id)->name;
+        QVERIFY(!test::action(*w, "actionSplit")->isEnabled());
+        w->selection().selectPoints({3});
+        QVERIFY(test::action(*w, "actionSplit")->isEnabled());
+        const int steps = w->document().undoStack().count();
+        press(*w, "actionSplit");
+        QCOMPARE(w->document().curveCount(), 2);
+        QCOMPARE(w->document().curve(id)->spec.points.size(), std::size_t(4));
+        const model::CurveData& second = w->document().curveAt(1);
+        QCOMPARE(second.name, name + QStringLiteral(" part 2"));
+        QCOMPARE(second.spec.points.front(), Vec3(12, 0, 0));
+        QVERIFY2(w->statusBar()->currentMessage().contains(QStringLiteral("kept exactly")), qPrintable(w->statusBar()->currentMessage()));
+        QCOMPARE(w->selection().curves().size(), std::size_t(2));
+        QCOMPARE(w->document().undoStack().count(), steps + 1);
+        w->document().undoStack().undo();
+        QCOMPARE(w->document().curveCount(), 1);
+        QCOMPARE(w->document().curve(id)->spec.points.size(), std::size_t(7));
+        test::closeWindow(w);
+    }
+
+    // Right-click on the curve, Split Here: cut at that place.
+    void splitHereFromTheContextMenu()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto id = w->editor().addCurve(CurveKind::Bezier, {{0, 0, 0}, {10, 20, 0}, {30, 20, 0}, {40, 0, 0}});
+        w->selection().setCurrentCurve(id);
+        press(*w, "actionZoomToFit");
+        const Vec3 onCurve = w->document().solved(id)->point(0, 0.5);
+        const QPoint at = test::toViewport(*w, onCurve);
+        QString seen;
+        QTimer::singleShot(50, [&seen] {
+            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+            if (!menu)
+                return;
+            for (QAction* a : menu->actions()) {
+                seen += a->text() + QLatin1Char('|');
+                if (a->text() == QStringLiteral("Split Here"))
+                    a->trigger();
+            }
+            menu->close();
+        });
+        QContextMenuEvent event(QContextMenuEvent::Mouse, at, w->canvas()->viewport()->mapToGlobal(at));
+        QApplication::sendEvent(w->canvas()->viewport(), &event);
+        QVERIFY2(seen.contains(QStringLiteral("Split Here")), qPrintable(seen));
+        QCOMPARE(w->document().curveCount(), 2);
+        const Vec3 cut = w->document().curveAt(1).spec.points.front();
+        QVERIFY2((cut - onCurve).norm() < 0.5, qPrintable(QStringLiteral("cut at %1, %2").arg(cut.x()).arg(cut.y())));
+        test::closeWindow(w);
+    }
+
+    // Ctrl+click a second curve on the canvas, then Join: one curve through both.
+    void joinTwoCurvesPickedOnTheCanvas()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto a = w->editor().addCurve(CurveKind::Bezier, {{0, 0, 0}, {10, 20, 0}, {30, 20, 0}, {40, 0, 0}});
+        const auto b = w->editor().addCurve(CurveKind::Bezier, {{80, 0, 0}, {70, -20, 0}, {50, -20, 0}, {40, 0, 0}});
+        w->selection().setCurrentCurve(a);
+        press(*w, "actionZoomToFit");
+        QVERIFY(!test::action(*w, "actionJoin")->isEnabled());
+        const QPoint onB = test::toViewport(*w, w->document().solved(b)->point(0, 0.5));
+        QTest::mouseClick(w->canvas()->viewport(), Qt::LeftButton, Qt::ControlModifier, onB);
+        QCOMPARE(w->selection().curves().size(), std::size_t(2));
+        // the Curves panel shows both rows selected
+        auto* list = w->findChild<QListView*>(QStringLiteral("curveList"));
+        QCOMPARE(list->selectionModel()->selectedRows().size(), 2);
+        QVERIFY(test::action(*w, "actionJoin")->isEnabled());
+        press(*w, "actionJoin");
+        QCOMPARE(w->document().curveCount(), 1);
+        // b was reversed so that its end at (40, 0) meets a's end there
+        const auto& p = w->document().curve(a)->spec.points;
+        QCOMPARE(p.size(), std::size_t(7));
+        QCOMPARE(p[3], Vec3(40, 0, 0));
+        QCOMPARE(p[6], Vec3(80, 0, 0));
+        w->document().undoStack().undo();
+        QCOMPARE(w->document().curveCount(), 2);
+        test::closeWindow(w);
+    }
+
+    // Several rows of the Curves panel: Delete takes them all.
+    void severalCurvesInThePanel()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        for (int i = 0; i < 3; ++i)
+            w->editor().addCurve(CurveKind::Natural, {{0, double(i), 0}, {10, double(i) + 1, 0}});
+        auto* list = w->findChild<QListView*>(QStringLiteral("curveList"));
+        QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualRect(list->model()->index(0, 0)).center());
+        QTest::mouseClick(list->viewport(), Qt::LeftButton, Qt::ControlModifier, list->visualRect(list->model()->index(2, 0)).center());
+        QCOMPARE(w->selection().curves().size(), std::size_t(2));
+        QCOMPARE(w->selection().currentCurve(), w->document().curveAt(2).id);
+        const model::CurveId middle = w->document().curveAt(1).id;
+        press(*w, "actionDeleteCurve");
+        QCOMPARE(w->document().curveCount(), 1);
+        QCOMPARE(w->document().curveAt(0).id, middle);
+        test::closeWindow(w);
+    }
+};
+
+QTEST_MAIN(ShapesTest)
+#include "tst_shapes.moc"
