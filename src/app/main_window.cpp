@@ -170,6 +170,7 @@ void MainWindow::readSettings()
     m_ui->actionControlPolygon->setChecked(settings.value(QStringLiteral("view/polygon"), false).toBool());
     m_ui->actionCurvatureComb->setChecked(settings.value(QStringLiteral("view/comb"), false).toBool());
     m_ui->actionContinuity->setChecked(settings.value(QStringLiteral("view/continuity"), false).toBool());
+    m_ui->actionCompareKinds->setChecked(settings.value(QStringLiteral("view/compareKinds"), false).toBool());
     applyViewSettings(*m_scene, *m_view);
     m_area->restoreState(settings.value(QStringLiteral("window/views")).toByteArray());  // after the toggles: new panes copy them
 }
@@ -185,6 +186,7 @@ void MainWindow::writeSettings() const
     settings.setValue(QStringLiteral("view/polygon"), m_ui->actionControlPolygon->isChecked());
     settings.setValue(QStringLiteral("view/comb"), m_ui->actionCurvatureComb->isChecked());
     settings.setValue(QStringLiteral("view/continuity"), m_ui->actionContinuity->isChecked());
+    settings.setValue(QStringLiteral("view/compareKinds"), m_ui->actionCompareKinds->isChecked());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

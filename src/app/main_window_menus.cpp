@@ -285,6 +285,7 @@ void MainWindow::showContextMenu(const QPoint& screenPos, model::CurveId curve, 
         menu.addAction(m_ui->actionConvertToBezier);
         menu.addAction(m_ui->actionReverse);
         menu.addAction(m_ui->actionContinuity);
+        menu.addAction(m_ui->actionCompareKinds);
         menu.addSeparator();
         menu.addAction(c->visible ? tr("Hide") : tr("Show"), this, [this, curve, c] { m_editor.setVisible(curve, !c->visible); });
         menu.addAction(c->locked ? tr("Unlock") : tr("Lock"), this, [this, curve, c] { m_editor.setLocked(curve, !c->locked); });

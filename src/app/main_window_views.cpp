@@ -47,6 +47,7 @@ void MainWindow::applyViewSettings(view::CurveScene& scene, view::CurveView& can
     scene.setShowControlPolygon(ui.actionControlPolygon->isChecked());
     scene.setShowComb(ui.actionCurvatureComb->isChecked());
     scene.setShowContinuity(ui.actionContinuity->isChecked());
+    scene.setCompareKinds(ui.actionCompareKinds->isChecked());
     scene.setTool(ui.actionAddTool->isChecked() ? view::CurveScene::Tool::Add : view::CurveScene::Tool::Select);
     if (&scene != m_scene)
         scene.setNewCurveKind(m_scene->newCurveKind());
@@ -137,6 +138,7 @@ void MainWindow::connectViewActions()
     connect(ui.actionControlPolygon, &QAction::toggled, this, everyScene(&view::CurveScene::setShowControlPolygon));
     connect(ui.actionCurvatureComb, &QAction::toggled, this, everyScene(&view::CurveScene::setShowComb));
     connect(ui.actionContinuity, &QAction::toggled, this, everyScene(&view::CurveScene::setShowContinuity));
+    connect(ui.actionCompareKinds, &QAction::toggled, this, everyScene(&view::CurveScene::setCompareKinds));
     connectCombScale();
     // which views: one of five
     auto* shown = new QActionGroup(this);

@@ -15,6 +15,7 @@ add_library(curves_engine STATIC
     curve_spec.cpp
     flatten.cpp
     global_spline.cpp
+    kind_comparison.cpp
     knots.cpp
     local_spline.cpp
     nearest_point.cpp

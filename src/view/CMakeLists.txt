@@ -6,6 +6,7 @@ add_library(curves_view STATIC
     curve_view.cpp
     handles_item.cpp
     joint_marks_item.cpp
+    kind_ghosts_item.cpp
     space_camera.cpp
     space_view.cpp
     space_view_paint.cpp

@@ -5,6 +5,7 @@
 #include "model/point_drag.h"
 #include "view/curve_path_item.h"
 #include "view/joint_marks_item.h"
+#include "view/kind_ghosts_item.h"
 #include "view/scene_coordinates.h"
 
 #include <QGraphicsRectItem>
@@ -37,6 +38,8 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
     QGraphicsScene::addItem(m_handles);
     m_marks = new JointMarksItem(document, m_projection);
     QGraphicsScene::addItem(m_marks);
+    m_ghosts = new KindGhostsItem(document, m_projection);
+    QGraphicsScene::addItem(m_ghosts);
     using model::Document;
     // a drag ends before its curve or document goes (so it can still put its points back)
     connect(&document, &Document::modelAboutToBeReset, this, &CurveScene::cancelGesture);
@@ -66,6 +69,8 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
         }
         if (id == m_selection.currentCurve() && m_marks->isVisible())
             m_marks->refresh();
+        if (id == m_selection.currentCurve() && m_ghosts->isVisible())
+            m_ghosts->refresh();
     });
     connect(&document, &Document::pointsChanged, this, [this](model::CurveId id, int first, int last) {
         if (CurvePathItem* item = itemOf(id))
@@ -95,8 +100,10 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
                                                  CurveChange::Dimension | CurveChange::Visibility;
         if (id == m_handles->curve() && (changes & handleShapes))
             m_handles->refresh();
-        if (id == m_selection.currentCurve() && (changes & CurveChange::Visibility))
+        if (id == m_selection.currentCurve() && (changes & CurveChange::Visibility)) {
             m_marks->refresh();
+            m_ghosts->refresh();
+        }
     });
     connect(&selection, &model::Selection::currentCurveChanged, this, &CurveScene::onCurrentCurveChanged);
     connect(&selection, &model::Selection::curvesSelectionChanged, this, &CurveScene::highlightSelectedCurves);
@@ -155,6 +162,7 @@ void CurveScene::onCurrentCurveChanged(model::CurveId id)
         item->setCurrent(curve == id);
     m_handles->setCurve(id);
     m_marks->setCurve(id);
+    m_ghosts->setCurve(id);
 }
 
 void CurveScene::highlightSelectedCurves()
@@ -176,6 +184,7 @@ void CurveScene::setPixelSize(double sceneUnitsPerPixel)
     m_pixel = sceneUnitsPerPixel;
     m_handles->setPixelSize(sceneUnitsPerPixel);
     m_marks->setPixelSize(sceneUnitsPerPixel);
+    m_ghosts->setPixelSize(sceneUnitsPerPixel);
     for (auto& [id, item] : m_items)
         item->setPixelSize(sceneUnitsPerPixel);
 }
@@ -183,6 +192,11 @@ void CurveScene::setPixelSize(double sceneUnitsPerPixel)
 void CurveScene::setShowContinuity(bool show)
 {
     m_marks->setShown(show);
+}
+
+void CurveScene::setCompareKinds(bool show)
+{
+    m_ghosts->setShown(show);
 }
 
 void CurveScene::setShowControlPolygon(bool show)

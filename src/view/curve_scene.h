@@ -25,6 +25,7 @@ namespace curves::view {
 
 class CurvePathItem;
 class JointMarksItem;
+class KindGhostsItem;
 
 class CurveScene final : public QGraphicsScene {
     Q_OBJECT
@@ -49,6 +50,8 @@ public:
     void setShowComb(bool show);
     void setShowContinuity(bool show);  // marks at the current curve's joints, coloured G2 / G1 / G0
     [[nodiscard]] const JointMarksItem& jointMarks() const noexcept { return *m_marks; }
+    void setCompareKinds(bool show);  // the current curve's points under the other interpolating kinds
+    [[nodiscard]] const KindGhostsItem& kindGhosts() const noexcept { return *m_ghosts; }
     // The comb's scale: needle length per unit curvature. Automatic (the default) keeps the
     // longest needle at combViewFraction of the view's smaller side.
     void setCombScale(double scale);
@@ -135,6 +138,7 @@ private:
     std::unordered_map<model::CurveId, CurvePathItem*> m_items;
     HandlesItem* m_handles = nullptr;
     JointMarksItem* m_marks = nullptr;
+    KindGhostsItem* m_ghosts = nullptr;
     Tool m_tool = Tool::Select;
     engine::CurveKind m_newCurveKind = engine::CurveKind::CatmullRom;
     bool m_snap = false;

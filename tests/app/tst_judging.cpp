@@ -6,6 +6,7 @@
 
 #include "app/panels/properties_panel.h"
 #include "view/joint_marks_item.h"
+#include "view/kind_ghosts_item.h"
 
 #include <QLabel>
 #include <QStandardPaths>
@@ -94,6 +95,36 @@ private slots:
         QCOMPARE(static_cast<view::CurveScene*>(front->scene())->jointMarks().marks().size(), std::size_t(2));
         test::action(*w, "actionContinuity")->trigger();
         QVERIFY(!marks.isVisible() && marks.marks().empty());
+        test::closeWindow(w);
+    }
+
+    // View > Compare Kinds (K): the current curve's points under the other kinds, in every
+    // view, following an edit; none while off.
+    void compareKindsDrawsGhosts()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto id = w->editor().addCurve(CurveKind::CatmullRom, {{0, 0, 0}, {10, 30, 0}, {20, -10, 0}, {40, 20, 0}, {50, 0, 0}});
+        w->selection().setCurrentCurve(id);
+        const view::KindGhostsItem& ghosts = w->scene()->kindGhosts();
+        QVERIFY(ghosts.ghosts().empty());
+        QTest::keySequence(w.get(), test::action(*w, "actionCompareKinds")->shortcut());
+        QVERIFY(ghosts.isVisible());
+        QStringList labels;
+        for (const auto& g : ghosts.ghosts())
+            labels << g.label;
+        QCOMPARE(labels, (QStringList{QStringLiteral("natural, centripetal"), QStringLiteral("cardinal, tension 0.5"), QStringLiteral("polynomial")}));
+        // the ghosts pass through the moved point
+        w->editor().setPointCoordinates(id, 1, Vec3(10, 40, 0));
+        const QPointF moved = w->scene()->projection().toScene(Vec3(10, 40, 0));
+        for (const auto& g : ghosts.ghosts()) {
+            bool through = false;
+            for (int e = 0; e < g.path.elementCount(); ++e)
+                through = through || QLineF(QPointF(g.path.elementAt(e)), moved).length() < 1e-9;
+            QVERIFY2(through, qPrintable(g.label));
+        }
+        QTest::keySequence(w.get(), test::action(*w, "actionCompareKinds")->shortcut());
+        QVERIFY(ghosts.ghosts().empty() && !ghosts.isVisible());
         test::closeWindow(w);
     }
 };

@@ -15,6 +15,7 @@ foreach(test
         tst_view_orientation
         tst_continuity
         tst_affine_map
-        tst_split_join)
+        tst_split_join
+        tst_kind_comparison)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::engine)
 endforeach()
