@@ -55,6 +55,8 @@ void KindGhostsItem::refresh()
     if (m_shown && c && c->visible && c->spec.points.size() <= maxGhostPoints)
         for (const engine::KindGhost& g : engine::comparedKinds(c->spec)) {
             const auto curve = std::get<engine::PiecewiseCurve>(engine::PiecewiseCurve::build(g.spec));
+            if (curve.segmentCount() == 0)
+                continue;
             Ghost ghost{g.kind, QString::fromStdString(g.label), {}, {}, ghostColor(g.kind)};
             // the projection is linear: projected control points are the projected curve's
             for (const engine::CubicBezier& z : curve.bezier()) {
