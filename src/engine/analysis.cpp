@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 
 namespace curves::engine {
@@ -110,6 +111,31 @@ double arcLength(const PiecewiseCurve& curve, int segment)
     if (!(whole > 0.0))
         return 0.0;
     return adaptiveLength(curve, segment, 0.0, 1.0, whole, 0);
+}
+
+double arcLength(const PiecewiseCurve& curve, int segmentA, double tA, int segmentB, double tB)
+{
+    const int n = curve.segmentCount();
+    if (n == 0)
+        return 0.0;
+    segmentA = std::clamp(segmentA, 0, n - 1);
+    segmentB = std::clamp(segmentB, 0, n - 1);
+    tA = std::clamp(tA, 0.0, 1.0);
+    tB = std::clamp(tB, 0.0, 1.0);
+    if (segmentB < segmentA || (segmentB == segmentA && tB < tA)) {
+        std::swap(segmentA, segmentB);
+        std::swap(tA, tB);
+    }
+    const auto part = [&curve](int segment, double from, double to) {
+        const double whole = speedIntegral(curve, segment, from, to);
+        return whole > 0.0 ? adaptiveLength(curve, segment, from, to, whole, 0) : 0.0;
+    };
+    if (segmentA == segmentB)
+        return part(segmentA, tA, tB);
+    double total = part(segmentA, tA, 1.0) + part(segmentB, 0.0, tB);
+    for (int s = segmentA + 1; s < segmentB; ++s)
+        total += arcLength(curve, s);
+    return total;
 }
 
 double arcLength(const PiecewiseCurve& curve)

@@ -45,6 +45,9 @@ struct CurvatureExtremes {
 // to 1e-12 relative per segment (so the total is within 1e-9 relative; see tests).
 [[nodiscard]] double arcLength(const PiecewiseCurve& curve, int segment);
 [[nodiscard]] double arcLength(const PiecewiseCurve& curve);
+// Along the curve between two places, in either order (forwards from the earlier to the later:
+// on a closed curve, the way that does not pass its start), to the same accuracy.
+[[nodiscard]] double arcLength(const PiecewiseCurve& curve, int segmentA, double tA, int segmentB, double tB);
 
 // An axis-aligned box; a default one is empty (it contains nothing, and including a point makes
 // it that point).

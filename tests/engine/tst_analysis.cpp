@@ -301,6 +301,26 @@ private slots:
         }
     }
 
+    // y = x² as a cubic Bézier (x = t): arc length between two places against the closed form
+    // F(x) = x sqrt(1 + 4x²) / 2 + asinh(2x) / 4, in either order and across segments; the
+    // curvature at the vertex is 2 (|y''| / (1 + y'²)^(3/2) at x = 0).
+    void parabolaArcAndVertexCurvatureMatchClosedForms()
+    {
+        CurveSpec spec;
+        spec.kind = CurveKind::Bezier;
+        spec.points = {Vec3(-1, 1, 0), Vec3(-2.0 / 3, 1.0 / 3, 0), Vec3(-1.0 / 3, 0, 0), Vec3(0, 0, 0),
+                       Vec3(1.0 / 3, 0, 0), Vec3(2.0 / 3, 1.0 / 3, 0), Vec3(1, 1, 0)};
+        const PiecewiseCurve curve = buildOrFail(spec);
+        const auto F = [](double x) { return x * std::sqrt(1 + 4 * x * x) / 2 + std::asinh(2 * x) / 4; };
+        QVERIFY(std::abs(arcLength(curve, 1, 0.25, 1, 0.75) - (F(0.75) - F(0.25))) < 1e-12);
+        QVERIFY(std::abs(arcLength(curve, 1, 0.75, 1, 0.25) - (F(0.75) - F(0.25))) < 1e-12);
+        QVERIFY(std::abs(arcLength(curve, 0, 0.5, 1, 0.5) - (F(0.5) - F(-0.5))) < 1e-12);
+        QVERIFY(std::abs(arcLength(curve, 0, 0.0, 1, 1.0) - arcLength(curve)) < 1e-12);
+        QCOMPARE(arcLength(curve, 1, 0.3, 1, 0.3), 0.0);
+        QVERIFY(std::abs(curvature(curve, 1, 0.0) - 2.0) < 1e-12);
+        QVERIFY(std::abs(curvature(curve, 0, 1.0) - 2.0) < 1e-12);
+    }
+
     void flattenedPolylineStaysWithinTolerance()
     {
         std::mt19937_64 rng(33);
