@@ -57,6 +57,7 @@ MainWindow::MainWindow(QWidget* parent)
     connect(&m_document, &model::Document::modelReset, this, &MainWindow::updateTitle);
     connect(&m_document, &model::Document::documentPropertiesChanged, this, [this] {
         m_area->forEachCanvas([this](view::CurveView& canvas) { canvas.setUnits(m_document.project().units); });
+        m_area->forEachScene([this](view::CurveScene& scene) { scene.setUnitName(model::unitsName(m_document.project().units)); });
         updateStatus();
     });
     auto statusLater = [this](model::CurveId id) {

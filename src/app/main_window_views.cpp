@@ -48,7 +48,10 @@ void MainWindow::applyViewSettings(view::CurveScene& scene, view::CurveView& can
     scene.setShowComb(ui.actionCurvatureComb->isChecked());
     scene.setShowContinuity(ui.actionContinuity->isChecked());
     scene.setCompareKinds(ui.actionCompareKinds->isChecked());
-    scene.setTool(ui.actionAddTool->isChecked() ? view::CurveScene::Tool::Add : view::CurveScene::Tool::Select);
+    scene.setTool(ui.actionAddTool->isChecked()       ? view::CurveScene::Tool::Add
+                  : ui.actionMeasureTool->isChecked() ? view::CurveScene::Tool::Measure
+                                                      : view::CurveScene::Tool::Select);
+    scene.setUnitName(model::unitsName(m_document.project().units));
     if (&scene != m_scene)
         scene.setNewCurveKind(m_scene->newCurveKind());
 }
@@ -153,6 +156,7 @@ void MainWindow::connectViewActions()
     auto* tools = new QActionGroup(this);
     tools->addAction(ui.actionSelectTool);
     tools->addAction(ui.actionAddTool);
+    tools->addAction(ui.actionMeasureTool);
     ui.actionSelectTool->setChecked(true);
     auto tool = [this](view::CurveScene::Tool t) {
         return [this, t] {
@@ -163,6 +167,7 @@ void MainWindow::connectViewActions()
     };
     connect(ui.actionSelectTool, &QAction::triggered, this, tool(view::CurveScene::Tool::Select));
     connect(ui.actionAddTool, &QAction::triggered, this, tool(view::CurveScene::Tool::Add));
+    connect(ui.actionMeasureTool, &QAction::triggered, this, tool(view::CurveScene::Tool::Measure));
 }
 
 }  // namespace curves::app

@@ -3,10 +3,12 @@ add_library(curves_view STATIC
     curvature_comb.cpp
     curve_path_item.cpp
     curve_scene.cpp
+    curve_scene_measure.cpp
     curve_view.cpp
     handles_item.cpp
     joint_marks_item.cpp
     kind_ghosts_item.cpp
+    measure_item.cpp
     space_camera.cpp
     space_view.cpp
     space_view_paint.cpp

@@ -6,6 +6,7 @@
 #include "view/curve_path_item.h"
 #include "view/joint_marks_item.h"
 #include "view/kind_ghosts_item.h"
+#include "view/measure_item.h"
 #include "view/scene_coordinates.h"
 
 #include <QGraphicsRectItem>
@@ -40,9 +41,12 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
     QGraphicsScene::addItem(m_marks);
     m_ghosts = new KindGhostsItem(document, m_projection);
     QGraphicsScene::addItem(m_ghosts);
+    m_measure = new MeasureItem;
+    QGraphicsScene::addItem(m_measure);
     using model::Document;
     // a drag ends before its curve or document goes (so it can still put its points back)
     connect(&document, &Document::modelAboutToBeReset, this, &CurveScene::cancelGesture);
+    connect(&document, &Document::modelReset, this, &CurveScene::clearMeasure);  // it measured the old drawing
     connect(&document, &Document::curveAboutToBeRemoved, this, [this](model::CurveId id) {
         if (m_drag.live && m_drag.live->curve() == id)
             cancelGesture();
@@ -176,6 +180,7 @@ void CurveScene::highlightSelectedCurves()
 void CurveScene::setTool(Tool tool)
 {
     cancelGesture();
+    clearMeasure();
     m_tool = tool;
 }
 
@@ -185,6 +190,7 @@ void CurveScene::setPixelSize(double sceneUnitsPerPixel)
     m_handles->setPixelSize(sceneUnitsPerPixel);
     m_marks->setPixelSize(sceneUnitsPerPixel);
     m_ghosts->setPixelSize(sceneUnitsPerPixel);
+    m_measure->setPixelSize(sceneUnitsPerPixel);
     for (auto& [id, item] : m_items)
         item->setPixelSize(sceneUnitsPerPixel);
 }
@@ -454,6 +460,11 @@ void CurveScene::mousePressEvent(QGraphicsSceneMouseEvent* event)
         return;
     }
     const QPointF pos = event->scenePos();
+    if (m_tool == Tool::Measure) {
+        measurePress(pos, event->modifiers());
+        event->accept();
+        return;
+    }
     if (auto handle = handleAt(pos)) {
         beginHandleDrag(*handle, pos, event->modifiers());
         event->accept();
@@ -495,6 +506,8 @@ void CurveScene::mouseMoveEvent(QGraphicsSceneMouseEvent* event)
         m_drag.bandItem->setRect(QRectF(m_drag.pressPos, pos).normalized());
     } else if (m_drag.active && (event->buttons() & Qt::LeftButton)) {
         dragTo(pos, event->modifiers());
+    } else if (m_tool == Tool::Measure) {
+        measureMove(pos, event->modifiers());
     } else if (!event->buttons()) {
         m_handles->setHovered(handleAt(pos));
     }
@@ -516,6 +529,11 @@ void CurveScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* event)
 
 void CurveScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent* event)
 {
+    if (m_tool == Tool::Measure && event->button() == Qt::LeftButton) {
+        measurePress(event->scenePos(), event->modifiers());  // two quick clicks are two places
+        event->accept();
+        return;
+    }
     if (event->button() != Qt::LeftButton || handleAt(event->scenePos())) {
         QGraphicsScene::mouseDoubleClickEvent(event);
         return;
@@ -562,6 +580,8 @@ void CurveScene::keyPressEvent(QKeyEvent* event)
     case Qt::Key_Escape:
         if (m_drag.active)
             cancelGesture();
+        else if (m_tool == Tool::Measure)
+            clearMeasure();
         else
             m_selection.clearPoints();
         break;

@@ -26,13 +26,14 @@ namespace curves::view {
 class CurvePathItem;
 class JointMarksItem;
 class KindGhostsItem;
+class MeasureItem;
 
 class CurveScene final : public QGraphicsScene {
     Q_OBJECT
     Q_DISABLE_COPY_MOVE(CurveScene)
 
 public:
-    enum class Tool { Select, Add };
+    enum class Tool { Select, Add, Measure };
 
     CurveScene(const model::Document& document, model::Editor& editor, model::Selection& selection,
                QObject* parent = nullptr);
@@ -75,6 +76,18 @@ public:
     [[nodiscard]] std::optional<CurveHit> curveAt(const QPointF& scenePos) const;
     [[nodiscard]] std::optional<HandleRef> handleAt(const QPointF& scenePos) const;
     [[nodiscard]] bool isDragging() const noexcept { return m_drag.active; }
+
+    // The Measure tool's last result (curve_scene_measure.cpp), in document coordinates.
+    struct Measurement {
+        engine::Vec3 from = engine::Vec3::Zero(), to = engine::Vec3::Zero();
+        double distance = 0.0;
+        double angleDegrees = 0.0;        // of the line in the view's plane, from its horizontal axis
+        std::optional<double> arcLength;  // along one curve, when both places are on it
+        std::optional<double> radius;     // of curvature at the first place, when it is on a curve (inf: straight)
+    };
+    [[nodiscard]] const std::optional<Measurement>& lastMeasurement() const noexcept { return m_lastMeasurement; }
+    [[nodiscard]] const MeasureItem& measureItem() const noexcept { return *m_measure; }
+    void setUnitName(const QString& unit) { m_unit = unit; }
 
     void deleteSelectedPoints();
     void nudgeSelection(double dx, double dy);
@@ -130,6 +143,17 @@ private:
     // Where the Add tool puts a point clicked at `at` on `curve`: at its nearest point's depth.
     [[nodiscard]] engine::Vec3 placedAt(const model::CurveData& curve, const QPointF& at);
     void finishBand(const QPointF& pos);
+    // the Measure tool (curve_scene_measure.cpp)
+    struct MeasurePick {
+        engine::Vec3 at = engine::Vec3::Zero();
+        QPointF scene;
+        std::optional<CurveHit> onCurve;
+    };
+    [[nodiscard]] MeasurePick measurePick(const QPointF& pos, Qt::KeyboardModifiers modifiers) const;
+    void showMeasure(const MeasurePick& from, const MeasurePick& to, bool complete);
+    void measurePress(const QPointF& pos, Qt::KeyboardModifiers modifiers);
+    void measureMove(const QPointF& pos, Qt::KeyboardModifiers modifiers);
+    void clearMeasure();
 
     Projection m_projection;  // before the items, which keep a pointer to it
     const model::Document& m_document;
@@ -139,6 +163,10 @@ private:
     HandlesItem* m_handles = nullptr;
     JointMarksItem* m_marks = nullptr;
     KindGhostsItem* m_ghosts = nullptr;
+    MeasureItem* m_measure = nullptr;
+    std::optional<MeasurePick> m_measureStart;  // the first place, while the second is sought
+    std::optional<Measurement> m_lastMeasurement;
+    QString m_unit;
     Tool m_tool = Tool::Select;
     engine::CurveKind m_newCurveKind = engine::CurveKind::CatmullRom;
     bool m_snap = false;

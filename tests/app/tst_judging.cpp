@@ -7,10 +7,14 @@
 #include "app/panels/properties_panel.h"
 #include "view/joint_marks_item.h"
 #include "view/kind_ghosts_item.h"
+#include "view/measure_item.h"
 
 #include <QLabel>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTest>
+
+#include <cmath>
 
 using namespace curves;
 using engine::CurveKind;
@@ -125,6 +129,40 @@ private slots:
         }
         QTest::keySequence(w.get(), test::action(*w, "actionCompareKinds")->shortcut());
         QVERIFY(ghosts.ghosts().empty() && !ghosts.isVisible());
+        test::closeWindow(w);
+    }
+
+    // The Measure tool (M) on y = x²/40 drawn as Bézier pieces: at the vertex the radius of
+    // curvature is 20; from there to (20, 10) the distance, angle and arc length are the closed
+    // forms; the read-out stays until Esc.
+    void measureDistanceArcAndRadius()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto id = w->editor().addCurve(CurveKind::Bezier, {{-20, 10, 0}, {-40.0 / 3, 10.0 / 3, 0}, {-20.0 / 3, 0, 0}, {0, 0, 0},
+                                                                 {20.0 / 3, 0, 0}, {40.0 / 3, 10.0 / 3, 0}, {20, 10, 0}});
+        w->selection().setCurrentCurve(id);
+        QTest::keySequence(w.get(), test::action(*w, "actionZoomToFit")->shortcut());
+        QTest::keySequence(w.get(), test::action(*w, "actionMeasureTool")->shortcut());
+        QCOMPARE(w->scene()->tool(), view::CurveScene::Tool::Measure);
+        QTest::mouseClick(w->canvas()->viewport(), Qt::LeftButton, {}, test::toViewport(*w, {0, 0, 0}));
+        QTest::mouseMove(w->canvas()->viewport(), test::toViewport(*w, {10, 5, 0}));
+        QVERIFY(w->scene()->measureItem().isVisible() && !w->scene()->measureItem().readout().complete);
+        QTest::qWait(400);  // not a double-click
+        QTest::mouseClick(w->canvas()->viewport(), Qt::LeftButton, {}, test::toViewport(*w, {20, 10, 0}));
+        const auto& m = w->scene()->lastMeasurement();
+        QVERIFY(m);
+        QVERIFY(std::abs(m->distance - std::sqrt(500.0)) < 1e-9);
+        QVERIFY(std::abs(m->angleDegrees - std::atan2(10.0, 20.0) * 180.0 / M_PI) < 1e-9);
+        QVERIFY(m->radius && std::abs(*m->radius - 20.0) < 1e-9);
+        QVERIFY(m->arcLength && std::abs(*m->arcLength - 10.0 * (std::sqrt(2.0) + std::asinh(1.0))) < 1e-9);
+        QVERIFY(w->scene()->measureItem().readout().complete);
+        QVERIFY(!w->scene()->measureItem().readout().circle.isEmpty());
+        QVERIFY2(w->statusBar()->currentMessage().contains(QStringLiteral("distance 22.36068 mm")), qPrintable(w->statusBar()->currentMessage()));
+        QTest::keyClick(w->canvas()->viewport(), Qt::Key_Escape);
+        QVERIFY(!w->scene()->measureItem().isVisible() && !w->scene()->lastMeasurement());
+        // the document was not touched
+        QCOMPARE(w->document().undoStack().count(), 1);
         test::closeWindow(w);
     }
 };
