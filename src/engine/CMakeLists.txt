@@ -11,6 +11,7 @@ add_library(curves_engine STATIC
     continuity.cpp
     conversion.cpp
     curve_kind.cpp
+    curvature_profile.cpp
     curve_measures.cpp
     curve_spec.cpp
     flatten.cpp

@@ -16,6 +16,7 @@ foreach(test
         tst_continuity
         tst_affine_map
         tst_split_join
-        tst_kind_comparison)
+        tst_kind_comparison
+        tst_curvature_profile)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::engine)
 endforeach()
