@@ -1,6 +1,7 @@
 #include "app/main_window.h"
 
 #include "app/autosaver.h"
+#include "app/panels/curvature_panel.h"
 #include "app/panels/curves_panel.h"
 #include "app/panels/equations_panel.h"
 #include "app/panels/points_panel.h"
@@ -111,6 +112,11 @@ void MainWindow::buildDocks()
     QDockWidget* points = dock(tr("Points"), QStringLiteral("pointsDock"), m_points, Qt::RightDockWidgetArea);
     QDockWidget* history = dock(tr("History"), QStringLiteral("historyDock"), m_history, Qt::RightDockWidgetArea);
     QDockWidget* equations = dock(tr("Equations"), QStringLiteral("equationsDock"), m_equations, Qt::BottomDockWidgetArea);
+    m_curvature = new CurvaturePanel(m_document, *m_selection, this);
+    m_curvatureDock = dock(tr("Curvature"), QStringLiteral("curvatureDock"), m_curvature, Qt::BottomDockWidgetArea);
+    tabifyDockWidget(equations, m_curvatureDock);
+    equations->raise();
+    connectCurvaturePanel();
     // the Points dock widens to show its columns whole (3-D points, Hermite tangents), never
     // narrows on its own, and so never changes for a document that fits
     connect(m_points, &PointsPanel::neededWidthChanged, this, [this, points](int width) {

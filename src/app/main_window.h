@@ -12,6 +12,7 @@
 
 #include <memory>
 
+class QDockWidget;
 class QLabel;
 class QUndoView;
 
@@ -37,6 +38,7 @@ enum class StandardView;
 namespace curves::app {
 
 class Autosaver;
+class CurvaturePanel;
 class CurvesPanel;
 class EquationsPanel;
 class PointsPanel;
@@ -68,6 +70,8 @@ public:
     [[nodiscard]] PropertiesPanel* propertiesPanel() const noexcept { return m_properties; }
     [[nodiscard]] PointsPanel* pointsPanel() const noexcept { return m_points; }
     [[nodiscard]] EquationsPanel* equationsPanel() const noexcept { return m_equations; }
+    [[nodiscard]] CurvaturePanel* curvaturePanel() const noexcept { return m_curvature; }
+    [[nodiscard]] QDockWidget* curvatureDock() const noexcept { return m_curvatureDock; }
     [[nodiscard]] Ui::MainWindow& ui() noexcept { return *m_ui; }
     // The view the canvas shows, as export and print name it (their default view).
     [[nodiscard]] engine::StandardView shownView() const;
@@ -105,6 +109,7 @@ private:
     void connectCanvas(view::CurveScene* scene, view::CurveView* canvas);
     void connectSpaceView(view::SpaceView* space);
     void applyViewSettings(view::CurveScene& scene, view::CurveView& canvas) const;  // the View menu's toggles
+    void connectCurvaturePanel();  // its cursor linked both ways with every view
     void fitViewsUntilUserNavigates();
     void updateZoomLabel();
     // main_window_menus.cpp
@@ -161,6 +166,8 @@ private:
     PropertiesPanel* m_properties = nullptr;
     PointsPanel* m_points = nullptr;
     EquationsPanel* m_equations = nullptr;
+    CurvaturePanel* m_curvature = nullptr;
+    QDockWidget* m_curvatureDock = nullptr;
     QUndoView* m_history = nullptr;
     Autosaver* m_autosaver = nullptr;
     QLabel* m_position = nullptr;

@@ -17,6 +17,7 @@
 #include "view/view_area.h"
 
 #include <QActionGroup>
+#include <QDockWidget>
 #include <QApplication>
 #include <QClipboard>
 #include <QInputDialog>
@@ -286,6 +287,7 @@ void MainWindow::showContextMenu(const QPoint& screenPos, model::CurveId curve, 
         menu.addAction(m_ui->actionReverse);
         menu.addAction(m_ui->actionContinuity);
         menu.addAction(m_ui->actionCompareKinds);
+        menu.addAction(m_ui->actionCurvatureGraph);
         menu.addSeparator();
         menu.addAction(c->visible ? tr("Hide") : tr("Show"), this, [this, curve, c] { m_editor.setVisible(curve, !c->visible); });
         menu.addAction(c->locked ? tr("Unlock") : tr("Lock"), this, [this, curve, c] { m_editor.setLocked(curve, !c->locked); });

@@ -3,6 +3,8 @@
 
 #include "app/main_window.h"
 
+#include "app/panels/curvature_panel.h"
+
 #include "ui_main_window.h"
 #include "view/curve_scene.h"
 #include "view/curve_view.h"
@@ -10,6 +12,7 @@
 #include "view/view_area.h"
 
 #include <QActionGroup>
+#include <QDockWidget>
 #include <QLabel>
 #include <QStatusBar>
 
@@ -52,12 +55,42 @@ void MainWindow::applyViewSettings(view::CurveScene& scene, view::CurveView& can
                   : ui.actionMeasureTool->isChecked() ? view::CurveScene::Tool::Measure
                                                       : view::CurveScene::Tool::Select);
     scene.setUnitName(model::unitsName(m_document.project().units));
+    scene.setTrackCurrentCurve(m_ui->actionCurvatureGraph->isChecked());
     if (&scene != m_scene)
         scene.setNewCurveKind(m_scene->newCurveKind());
 }
 
+void MainWindow::connectCurvaturePanel()
+{
+    connect(m_curvature, &CurvaturePanel::placeHovered, this, [this](model::CurveId id, int segment, double t) {
+        const engine::PiecewiseCurve* curve = m_document.solved(id);
+        const std::optional<engine::Vec3> at = curve ? std::optional(curve->point(segment, t)) : std::nullopt;
+        m_area->forEachScene([&at](view::CurveScene& s) { s.setCursorMarker(at); });
+    });
+    connect(m_curvature, &CurvaturePanel::hoverLeft, this,
+            [this] { m_area->forEachScene([](view::CurveScene& s) { s.setCursorMarker(std::nullopt); }); });
+    // View > Curvature Graph shows the panel and brings its tab to the front (the dock's own
+    // toggle would close a panel that sits behind another tab)
+    connect(m_ui->actionCurvatureGraph, &QAction::triggered, this, [this](bool on) {
+        if (on) {
+            m_curvatureDock->show();
+            m_curvatureDock->raise();
+        } else {
+            m_curvatureDock->hide();
+        }
+    });
+    connect(m_curvatureDock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        m_ui->actionCurvatureGraph->setChecked(visible);
+        m_curvature->setActive(visible);
+        m_area->forEachScene([visible](view::CurveScene& s) { s.setTrackCurrentCurve(visible); });
+    });
+}
+
 void MainWindow::connectCanvas(view::CurveScene* scene, view::CurveView* canvas)
 {
+    connect(scene, &view::CurveScene::currentCurveHovered, this, [this](int segment, double t) {
+        m_curvature->showPlace(segment >= 0 ? std::optional(engine::ProfilePlace{segment, t}) : std::nullopt);
+    });
     if (scene != m_scene)  // the main canvas takes the settings when they are read
         applyViewSettings(*scene, *canvas);
     connect(scene, &view::CurveScene::cursorMoved, this, [this, scene](const QPointF& p) {

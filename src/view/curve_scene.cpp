@@ -43,6 +43,13 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
     QGraphicsScene::addItem(m_ghosts);
     m_measure = new MeasureItem;
     QGraphicsScene::addItem(m_measure);
+    m_cursorMarker = new QGraphicsEllipseItem(-5, -5, 10, 10);
+    m_cursorMarker->setFlag(QGraphicsItem::ItemIgnoresTransformations);  // ten pixels at every zoom
+    m_cursorMarker->setPen(QPen(QColor(255, 127, 14), 2));
+    m_cursorMarker->setBrush(QColor(255, 127, 14, 90));
+    m_cursorMarker->setZValue(1e6 + 2);
+    m_cursorMarker->setVisible(false);
+    QGraphicsScene::addItem(m_cursorMarker);
     using model::Document;
     // a drag ends before its curve or document goes (so it can still put its points back)
     connect(&document, &Document::modelAboutToBeReset, this, &CurveScene::cancelGesture);
@@ -167,6 +174,30 @@ void CurveScene::onCurrentCurveChanged(model::CurveId id)
     m_handles->setCurve(id);
     m_marks->setCurve(id);
     m_ghosts->setCurve(id);
+}
+
+void CurveScene::setCursorMarker(std::optional<engine::Vec3> at)
+{
+    if (at)
+        m_cursorMarker->setPos(m_projection.toScene(*at));
+    m_cursorMarker->setVisible(at.has_value());
+}
+
+std::optional<QPointF> CurveScene::cursorMarker() const
+{
+    return m_cursorMarker->isVisible() ? std::optional<QPointF>(m_cursorMarker->pos()) : std::nullopt;
+}
+
+void CurveScene::trackCurrentCurve(const QPointF& pos)
+{
+    const engine::PiecewiseCurve* curve = m_document.solved(m_selection.currentCurve());
+    const engine::Vec3 query = m_projection.fromScene(pos);
+    const auto near = curve ? engine::nearestPoint(*curve, query, m_projection.depth()) : std::nullopt;
+    constexpr double reachPixels = 12.0;
+    if (near && near->distance <= reachPixels * m_pixel)
+        emit currentCurveHovered(near->segment, near->t);
+    else
+        emit currentCurveHovered(-1, 0.0);
 }
 
 void CurveScene::highlightSelectedCurves()
@@ -511,6 +542,8 @@ void CurveScene::mouseMoveEvent(QGraphicsSceneMouseEvent* event)
     } else if (!event->buttons()) {
         m_handles->setHovered(handleAt(pos));
     }
+    if (m_track && !event->buttons())
+        trackCurrentCurve(pos);
     QGraphicsScene::mouseMoveEvent(event);
 }
 

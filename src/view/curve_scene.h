@@ -13,8 +13,10 @@
 #include <QGraphicsScene>
 
 #include <memory>
+#include <optional>
 #include <unordered_map>
 
+class QGraphicsEllipseItem;
 class QGraphicsRectItem;
 
 namespace curves::model {
@@ -89,6 +91,12 @@ public:
     [[nodiscard]] const MeasureItem& measureItem() const noexcept { return *m_measure; }
     void setUnitName(const QString& unit) { m_unit = unit; }
 
+    // The Curvature panel's link: a marker at a place the panel names, and while tracking, the
+    // place of the current curve under the cursor (currentCurveHovered, segment -1 when none).
+    void setCursorMarker(std::optional<engine::Vec3> at);
+    [[nodiscard]] std::optional<QPointF> cursorMarker() const;
+    void setTrackCurrentCurve(bool track) { m_track = track; }
+
     void deleteSelectedPoints();
     void nudgeSelection(double dx, double dy);
     void cancelGesture();
@@ -102,6 +110,7 @@ signals:
     void planeChanged(curves::view::Plane plane);
     void message(const QString& text);  // for the status bar: why something did not happen
     void combScaleChanged(double scale, bool automatic);
+    void currentCurveHovered(int segment, double t);
     void contextMenuWanted(const QPoint& screenPos, curves::model::CurveId curve, int pointIndex, int segment, double t);
 
 protected:
@@ -132,6 +141,7 @@ private:
     void restack();
     void onCurrentCurveChanged(model::CurveId id);
     void highlightSelectedCurves();
+    void trackCurrentCurve(const QPointF& pos);
     [[nodiscard]] QPointF snapped(const QPointF& scenePos, Qt::KeyboardModifiers modifiers) const;
     void beginHandleDrag(const HandleRef& handle, const QPointF& pos, Qt::KeyboardModifiers modifiers);
     void refuseDrag(const model::CurveData& curve);
@@ -167,6 +177,8 @@ private:
     std::optional<MeasurePick> m_measureStart;  // the first place, while the second is sought
     std::optional<Measurement> m_lastMeasurement;
     QString m_unit;
+    QGraphicsEllipseItem* m_cursorMarker = nullptr;
+    bool m_track = false;
     Tool m_tool = Tool::Select;
     engine::CurveKind m_newCurveKind = engine::CurveKind::CatmullRom;
     bool m_snap = false;

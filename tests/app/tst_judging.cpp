@@ -4,11 +4,13 @@
 
 #include "support/gui_support.h"
 
+#include "app/panels/curvature_panel.h"
 #include "app/panels/properties_panel.h"
 #include "view/joint_marks_item.h"
 #include "view/kind_ghosts_item.h"
 #include "view/measure_item.h"
 
+#include <QDockWidget>
 #include <QLabel>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -163,6 +165,50 @@ private slots:
         QVERIFY(!w->scene()->measureItem().isVisible() && !w->scene()->lastMeasurement());
         // the document was not touched
         QCOMPARE(w->document().undoStack().count(), 1);
+        test::closeWindow(w);
+    }
+
+    // The Curvature panel (Ctrl+Shift+G): curvature of y = x²/40 against arc length, its maximum
+    // 1/20 at the vertex; the graph's cursor and a marker on the canvas follow each other.
+    void curvaturePanelLinkedWithTheCanvas()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto id = w->editor().addCurve(CurveKind::Bezier, {{-20, 10, 0}, {-40.0 / 3, 10.0 / 3, 0}, {-20.0 / 3, 0, 0}, {0, 0, 0},
+                                                                 {20.0 / 3, 0, 0}, {40.0 / 3, 10.0 / 3, 0}, {20, 10, 0}});
+        w->selection().setCurrentCurve(id);
+        QTest::keySequence(w.get(), test::action(*w, "actionZoomToFit")->shortcut());
+        QAction* show = test::action(*w, "actionCurvatureGraph");
+        if (show->isChecked()) {  // the last window's layout showed it: hide it first
+            show->trigger();
+            QTRY_VERIFY(!show->isChecked());
+        }
+        QVERIFY(w->curvaturePanel()->profile().samples.empty());  // hidden: nothing measured
+        QTest::keySequence(w.get(), test::action(*w, "actionCurvatureGraph")->shortcut());
+        QTRY_VERIFY(show->isChecked());
+        QVERIFY(!w->curvatureDock()->visibleRegion().isEmpty());  // in front, not behind a tab
+        app::CurvaturePanel& panel = *w->curvaturePanel();
+        QTRY_VERIFY(!panel.profile().samples.empty());
+        const auto& top = panel.profile().samples[std::size_t(panel.profile().maximum)];
+        QVERIFY(std::abs(top.kappa - 0.05) < 1e-12);
+        QVERIFY2(panel.readout().contains(QStringLiteral("to 0.05 /mm")), qPrintable(panel.readout()));
+        // the graph hovered at the vertex's arc length: the canvas marks the vertex
+        app::CurvatureGraph& graph = *panel.graph();
+        const double half = panel.profile().joints.at(0);
+        QTest::mouseMove(&graph, QPoint(int(std::lround(graph.xAt(half))), graph.height() / 2));
+        const auto marker = w->scene()->cursorMarker();
+        QVERIFY(marker);
+        QVERIFY2(QLineF(*marker, QPointF(0, 0)).length() < 0.2, qPrintable(QStringLiteral("%1 %2").arg(marker->x()).arg(marker->y())));
+        // the canvas hovered near the curve: the graph's cursor goes to that place's arc length
+        const engine::PiecewiseCurve& curve = *w->document().solved(id);
+        const Vec3 onCurve = curve.point(1, 0.5);
+        QTest::mouseMove(w->canvas()->viewport(), test::toViewport(*w, onCurve));
+        QVERIFY(graph.cursorLength());
+        QVERIFY2(std::abs(*graph.cursorLength() - engine::arcLength(curve, 0, 0.0, 1, 0.5)) < 0.05,
+                 qPrintable(QString::number(*graph.cursorLength())));
+        // an edit: the graph follows
+        w->editor().setPointCoordinates(id, 2, Vec3(-5, 0, 0));
+        QTRY_VERIFY(std::abs(panel.profile().samples[std::size_t(panel.profile().maximum)].kappa - 0.05) > 1e-6);
         test::closeWindow(w);
     }
 };
