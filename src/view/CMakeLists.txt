@@ -4,6 +4,7 @@ add_library(curves_view STATIC
     curve_path_item.cpp
     curve_scene.cpp
     curve_scene_measure.cpp
+    coordinate_input.cpp
     curve_view.cpp
     handles_item.cpp
     joint_marks_item.cpp

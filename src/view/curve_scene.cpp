@@ -476,6 +476,32 @@ void CurveScene::addPointAt(const QPointF& pos, Qt::KeyboardModifiers modifiers)
     m_selection.selectPoints({0});
 }
 
+void CurveScene::addTypedPoint(const engine::Vec3& p)
+{
+    const model::CurveData* c = m_document.curve(m_selection.currentCurve());
+    if (c && !c->locked) {
+        const engine::Vec3 at = keepPlanar(*c, p);
+        m_editor.appendPoint(c->id, at);
+        m_selection.selectPoints({int(m_document.curve(c->id)->spec.points.size()) - 1});
+        return;
+    }
+    const model::CurveId id = m_editor.addCurve(m_newCurveKind, {engine::isGraphKind(m_newCurveKind) ? engine::Vec3(p.x(), p.y(), 0.0) : p});
+    m_selection.setCurrentCurve(id);
+    m_selection.selectPoints({0});
+}
+
+engine::Vec3 CurveScene::lastPlacedPoint() const
+{
+    const model::CurveData* c = m_document.curve(m_selection.currentCurve());
+    if (!c || c->spec.points.empty())
+        return engine::Vec3::Zero();
+    // a closed Bézier curve ends in two controls: its last anchor is three back
+    const auto& points = c->spec.points;
+    if (c->spec.kind == engine::CurveKind::Bezier && c->spec.closed && points.size() >= 3)
+        return points[points.size() - 3];
+    return points.back();
+}
+
 void CurveScene::finishBand(const QPointF& pos)
 {
     const QRectF rect = QRectF(m_drag.pressPos, pos).normalized();

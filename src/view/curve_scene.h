@@ -97,6 +97,9 @@ public:
     [[nodiscard]] std::optional<QPointF> cursorMarker() const;
     void setTrackCurrentCurve(bool track) { m_track = track; }
 
+    // Typed coordinates (the Add tool): the point joins the current curve, or starts a new one.
+    void addTypedPoint(const engine::Vec3& p);
+    [[nodiscard]] engine::Vec3 lastPlacedPoint() const;  // the current curve's last point, or the origin
     void deleteSelectedPoints();
     void nudgeSelection(double dx, double dy);
     void cancelGesture();

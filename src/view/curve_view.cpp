@@ -1,12 +1,17 @@
 #include "view/curve_view.h"
 
+#include "view/coordinate_input.h"
 #include "view/curve_scene.h"
 
+#include <QCursor>
 #include <QKeyEvent>
+#include <QLineEdit>
 #include <QPainter>
 #include <QScrollBar>
+#include <QTimer>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
 
 namespace curves::view {
@@ -230,6 +235,12 @@ bool CurveView::event(QEvent* event)
 
 void CurveView::keyPressEvent(QKeyEvent* event)
 {
+    const bool plain = !(event->modifiers() & (Qt::ControlModifier | Qt::AltModifier | Qt::MetaModifier));
+    if (m_scene->tool() == CurveScene::Tool::Add && plain && startsCoordinates(event->text()) && !m_scene->isDragging()) {
+        openCoordinateField(event->text());
+        event->accept();
+        return;
+    }
     if (event->key() == Qt::Key_Space && !event->isAutoRepeat()) {
         m_spaceHeld = true;
         viewport()->setCursor(Qt::OpenHandCursor);
@@ -237,6 +248,68 @@ void CurveView::keyPressEvent(QKeyEvent* event)
         return;
     }
     QGraphicsView::keyPressEvent(event);
+}
+
+void CurveView::openCoordinateField(const QString& firstKey)
+{
+    if (!m_coordinates) {
+        m_coordinates = new QLineEdit(viewport());
+        m_coordinates->setObjectName(QStringLiteral("coordinateField"));
+        m_coordinates->setPlaceholderText(tr("x, y   @dx, dy   r<angle"));
+        m_coordinates->setMinimumWidth(220);
+        m_coordinates->installEventFilter(this);
+        connect(m_coordinates, &QLineEdit::returnPressed, this, &CurveView::placeTypedPoint);
+        connect(m_coordinates, &QLineEdit::textEdited, this, [this] { m_coordinates->setStyleSheet({}); });
+    }
+    const Projection& seen = m_scene->projection();
+    m_coordinates->setToolTip(tr("Enter places the point: %1, %2 (x, y, z for all three); @ for a step from the last point; "
+                                 "distance<angle in degrees from the %1 axis; Esc closes")
+                                  .arg(Projection::axisName(seen.horizontal()), Projection::axisName(seen.vertical())));
+    m_coordinates->setText(firstKey);
+    m_coordinates->adjustSize();
+    // at the cursor, inside the view
+    QPoint at = viewport()->mapFromGlobal(QCursor::pos()) + QPoint(12, 12);
+    at.setX(std::clamp(at.x(), 0, std::max(0, viewport()->width() - m_coordinates->width())));
+    at.setY(std::clamp(at.y(), 0, std::max(0, viewport()->height() - m_coordinates->height())));
+    m_coordinates->move(at);
+    m_coordinates->show();
+    m_coordinates->setFocus();
+}
+
+void CurveView::placeTypedPoint()
+{
+    const ParsedCoordinates parsed = parseCoordinates(m_coordinates->text(), m_scene->projection(), m_scene->lastPlacedPoint());
+    if (!parsed.point) {
+        m_coordinates->setStyleSheet(QStringLiteral("QLineEdit { border: 2px solid #d02020; }"));
+        emit m_scene->message(parsed.error.left(1).toUpper() + parsed.error.mid(1));
+        return;
+    }
+    closeCoordinateField();
+    m_scene->addTypedPoint(*parsed.point);
+}
+
+void CurveView::closeCoordinateField()
+{
+    if (!m_coordinates)
+        return;
+    m_coordinates->hide();
+    m_coordinates->clear();
+    setFocus();
+}
+
+bool CurveView::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched == m_coordinates && event->type() == QEvent::KeyPress &&
+        static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape) {
+        closeCoordinateField();
+        return true;
+    }
+    if (watched == m_coordinates && event->type() == QEvent::FocusOut && m_coordinates->isVisible())
+        QTimer::singleShot(0, this, [this] {
+            if (m_coordinates && !m_coordinates->hasFocus())
+                closeCoordinateField();  // clicking elsewhere abandons the typing
+        });
+    return QGraphicsView::eventFilter(watched, event);
 }
 
 void CurveView::keyReleaseEvent(QKeyEvent* event)

@@ -8,6 +8,8 @@
 
 #include <QGraphicsView>
 
+class QLineEdit;
+
 namespace curves::view {
 
 class CurveScene;
@@ -31,6 +33,9 @@ public:
     // Fit now, and again whenever the view is resized, until the user zooms or pans (a document
     // just opened fits the window however the docks settle).
     void fitUntilUserNavigates();
+    // The Add tool's coordinate field at the cursor (typing a digit, sign, point or @ opens it),
+    // or null while closed.
+    [[nodiscard]] QLineEdit* coordinateField() const noexcept { return m_coordinates; }
 
 public slots:
     void zoomIn();
@@ -55,6 +60,10 @@ protected:
     void scrollContentsBy(int dx, int dy) override;
 
 private:
+    void openCoordinateField(const QString& firstKey);
+    void placeTypedPoint();
+    void closeCoordinateField();
+    bool eventFilter(QObject* watched, QEvent* event) override;
     void drawViewName(QPainter* painter) const;
     void applyZoom(double pixelsPerUnit, const QPointF& keepScenePoint, const QPoint& atViewport);
     void zoomChangedInternally();
@@ -70,6 +79,7 @@ private:
     bool m_autoFit = false;
     bool m_activePane = false;
     QPoint m_panFrom;
+    QLineEdit* m_coordinates = nullptr;
 };
 
 }  // namespace curves::view

@@ -7,11 +7,13 @@
 
 #include "app/panels/curves_panel.h"
 #include "app/transform_dialog.h"
+#include "view/curve_view.h"
 #include "engine/analysis.h"
 
 #include <QCheckBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
+#include <QLineEdit>
 #include <QListView>
 #include <QMenu>
 #include <QPushButton>
@@ -282,6 +284,41 @@ private slots:
         press(*w, "actionDeleteCurve");
         QCOMPARE(w->document().curveCount(), 1);
         QCOMPARE(w->document().curveAt(0).id, middle);
+        test::closeWindow(w);
+    }
+
+    // Typing coordinates with the Add tool: a field opens at the first digit, Enter places the
+    // point (absolute, @relative, polar), bad input keeps the field and says why, Esc closes it.
+    void typedCoordinatesPlacePoints()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        press(*w, "actionAddTool");
+        w->canvas()->setFocus();
+        const auto type = [&w](const QString& text) {
+            QTest::keyClick(w->canvas(), text.front().toLatin1());
+            QLineEdit* field = w->canvas()->coordinateField();
+            QVERIFY(field && field->isVisible() && field->hasFocus());
+            QTest::keyClicks(field, text.mid(1));
+            QTest::keyClick(field, Qt::Key_Return);
+        };
+        type(QStringLiteral("10, 20"));
+        QCOMPARE(w->document().curveCount(), 1);
+        const model::CurveId id = w->document().curveAt(0).id;
+        QCOMPARE(w->document().curve(id)->spec.points.back(), Vec3(10, 20, 0));
+        QVERIFY(!w->canvas()->coordinateField()->isVisible());
+        type(QStringLiteral("@5, 0"));
+        QCOMPARE(w->document().curve(id)->spec.points.back(), Vec3(15, 20, 0));
+        type(QStringLiteral("@10<90"));
+        QVERIFY((w->document().curve(id)->spec.points.back() - Vec3(15, 30, 0)).norm() < 1e-12);
+        // a typo: nothing placed, the field stays, the status bar says what is expected
+        type(QStringLiteral("1, 2, x"));
+        QCOMPARE(w->document().curve(id)->spec.points.size(), std::size_t(3));
+        QVERIFY(w->canvas()->coordinateField()->isVisible());
+        QVERIFY2(w->statusBar()->currentMessage().contains(QStringLiteral("\"x\" is not a number")), qPrintable(w->statusBar()->currentMessage()));
+        QTest::keyClick(w->canvas()->coordinateField(), Qt::Key_Escape);
+        QVERIFY(!w->canvas()->coordinateField()->isVisible());
+        QCOMPARE(w->document().undoStack().count(), 3);  // one step a point
         test::closeWindow(w);
     }
 };

@@ -6,6 +6,7 @@ foreach(test
         tst_curvature_comb
         tst_handles_item
         tst_curve_scene
-        tst_space_camera)
+        tst_space_camera
+        tst_coordinate_input)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::view)
 endforeach()
