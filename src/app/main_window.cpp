@@ -174,6 +174,7 @@ void MainWindow::readSettings()
     m_layoutRestored = restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     m_ui->actionGrid->setChecked(settings.value(QStringLiteral("view/grid"), true).toBool());
     m_ui->actionSnapToGrid->setChecked(settings.value(QStringLiteral("view/snap"), false).toBool());
+    m_ui->actionSnapToObjects->setChecked(settings.value(QStringLiteral("view/snapObjects"), true).toBool());
     m_ui->actionControlPolygon->setChecked(settings.value(QStringLiteral("view/polygon"), false).toBool());
     m_ui->actionCurvatureComb->setChecked(settings.value(QStringLiteral("view/comb"), false).toBool());
     m_ui->actionContinuity->setChecked(settings.value(QStringLiteral("view/continuity"), false).toBool());
@@ -190,6 +191,7 @@ void MainWindow::writeSettings() const
     settings.setValue(QStringLiteral("window/views"), m_area->saveState());
     settings.setValue(QStringLiteral("view/grid"), m_ui->actionGrid->isChecked());
     settings.setValue(QStringLiteral("view/snap"), m_ui->actionSnapToGrid->isChecked());
+    settings.setValue(QStringLiteral("view/snapObjects"), m_ui->actionSnapToObjects->isChecked());
     settings.setValue(QStringLiteral("view/polygon"), m_ui->actionControlPolygon->isChecked());
     settings.setValue(QStringLiteral("view/comb"), m_ui->actionCurvatureComb->isChecked());
     settings.setValue(QStringLiteral("view/continuity"), m_ui->actionContinuity->isChecked());

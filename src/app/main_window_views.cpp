@@ -47,6 +47,7 @@ void MainWindow::applyViewSettings(view::CurveScene& scene, view::CurveView& can
     canvas.setUnits(m_document.project().units);
     canvas.setShowGrid(ui.actionGrid->isChecked());
     scene.setSnapToGrid(ui.actionSnapToGrid->isChecked());
+    scene.setSnapToObjects(ui.actionSnapToObjects->isChecked());
     scene.setShowControlPolygon(ui.actionControlPolygon->isChecked());
     scene.setShowComb(ui.actionCurvatureComb->isChecked());
     scene.setShowContinuity(ui.actionContinuity->isChecked());
@@ -171,6 +172,7 @@ void MainWindow::connectViewActions()
         return [this, set](bool on) { m_area->forEachScene([set, on](view::CurveScene& s) { (s.*set)(on); }); };
     };
     connect(ui.actionSnapToGrid, &QAction::toggled, this, everyScene(&view::CurveScene::setSnapToGrid));
+    connect(ui.actionSnapToObjects, &QAction::toggled, this, everyScene(&view::CurveScene::setSnapToObjects));
     connect(ui.actionControlPolygon, &QAction::toggled, this, everyScene(&view::CurveScene::setShowControlPolygon));
     connect(ui.actionCurvatureComb, &QAction::toggled, this, everyScene(&view::CurveScene::setShowComb));
     connect(ui.actionContinuity, &QAction::toggled, this, everyScene(&view::CurveScene::setShowContinuity));

@@ -10,6 +10,8 @@ add_library(curves_view STATIC
     joint_marks_item.cpp
     kind_ghosts_item.cpp
     measure_item.cpp
+    object_snap.cpp
+    snap_mark_item.cpp
     space_camera.cpp
     space_view.cpp
     space_view_paint.cpp

@@ -7,6 +7,7 @@
 #include "view/joint_marks_item.h"
 #include "view/kind_ghosts_item.h"
 #include "view/measure_item.h"
+#include "view/snap_mark_item.h"
 #include "view/scene_coordinates.h"
 
 #include <QGraphicsRectItem>
@@ -50,6 +51,8 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
     m_cursorMarker->setZValue(1e6 + 2);
     m_cursorMarker->setVisible(false);
     QGraphicsScene::addItem(m_cursorMarker);
+    m_snapMark = new SnapMarkItem;
+    QGraphicsScene::addItem(m_snapMark);
     using model::Document;
     // a drag ends before its curve or document goes (so it can still put its points back)
     connect(&document, &Document::modelAboutToBeReset, this, &CurveScene::cancelGesture);
@@ -212,6 +215,7 @@ void CurveScene::setTool(Tool tool)
 {
     cancelGesture();
     clearMeasure();
+    m_snapMark->setVisible(false);
     m_tool = tool;
 }
 
@@ -341,9 +345,23 @@ std::optional<CurveScene::CurveHit> CurveScene::curveAt(const QPointF& scenePos)
 
 QPointF CurveScene::snapped(const QPointF& p, Qt::KeyboardModifiers modifiers) const
 {
+    if (const auto target = objectSnap(p, modifiers))
+        return target->scene;
     if (!m_snap || (modifiers & Qt::AltModifier) || !(m_gridStep > 0))
         return p;
     return {std::round(p.x() / m_gridStep) * m_gridStep, std::round(p.y() / m_gridStep) * m_gridStep};
+}
+
+std::optional<SnapTarget> CurveScene::objectSnap(const QPointF& p, Qt::KeyboardModifiers modifiers) const
+{
+    std::optional<SnapTarget> target;
+    if (m_objectSnap && !(modifiers & Qt::AltModifier))
+        target = findObjectSnap(m_document, m_projection, p, snapPixels * m_pixel, m_snapExclusion);
+    if (target)
+        m_snapMark->show(*target);  // the mark is no part of the scene's state
+    else
+        m_snapMark->setVisible(false);
+    return target;
 }
 
 void CurveScene::beginHandleDrag(const HandleRef& handle, const QPointF& pos, Qt::KeyboardModifiers modifiers)
@@ -369,8 +387,10 @@ void CurveScene::beginHandleDrag(const HandleRef& handle, const QPointF& pos, Qt
         // the grabbed point first: it is the one that snaps
         std::erase(indices, handle.index);
         indices.insert(indices.begin(), handle.index);
+        m_snapExclusion = {c->id, indices};
         m_drag.live = m_editor.beginPointDrag(c->id, std::move(indices));
     } else {
+        m_snapExclusion = {c->id, {}};
         m_drag.live = m_editor.beginTangentDrag(c->id, handle.index);
     }
     if (!m_drag.live)
@@ -454,6 +474,8 @@ void CurveScene::endDrag(bool commit)
         for (QGraphicsView* view : views())
             view->viewport()->unsetCursor();
     m_drag = {};  // an uncommitted drag cancels itself: the undo stack is as it was
+    m_snapExclusion = {};
+    m_snapMark->setVisible(false);
 }
 
 void CurveScene::cancelGesture()
@@ -565,8 +587,12 @@ void CurveScene::mouseMoveEvent(QGraphicsSceneMouseEvent* event)
         dragTo(pos, event->modifiers());
     } else if (m_tool == Tool::Measure) {
         measureMove(pos, event->modifiers());
+        if (!m_measureStart)
+            (void)measurePick(pos, event->modifiers());  // the mark shows where a click would measure from
     } else if (!event->buttons()) {
         m_handles->setHovered(handleAt(pos));
+        if (m_tool == Tool::Add)
+            (void)objectSnap(pos, event->modifiers());  // where a click would place the point
     }
     if (m_track && !event->buttons())
         trackCurrentCurve(pos);

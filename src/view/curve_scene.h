@@ -9,6 +9,7 @@
 #include "model/editor.h"
 #include "model/selection.h"
 #include "view/handles_item.h"
+#include "view/object_snap.h"
 
 #include <QGraphicsScene>
 
@@ -29,6 +30,7 @@ class CurvePathItem;
 class JointMarksItem;
 class KindGhostsItem;
 class MeasureItem;
+class SnapMarkItem;
 
 class CurveScene final : public QGraphicsScene {
     Q_OBJECT
@@ -46,6 +48,11 @@ public:
     void setNewCurveKind(engine::CurveKind kind) { m_newCurveKind = kind; }
     [[nodiscard]] engine::CurveKind newCurveKind() const noexcept { return m_newCurveKind; }
     void setSnapToGrid(bool snap) { m_snap = snap; }
+    // Snapping to the drawing's points, ends, midpoints, intersections and curves (object_snap.h),
+    // within snapPixels of the cursor, before the grid; Alt suspends both.
+    void setSnapToObjects(bool snap) { m_objectSnap = snap; }
+    [[nodiscard]] const SnapMarkItem& snapMark() const noexcept { return *m_snapMark; }
+    static constexpr double snapPixels = 10.0;
     void setGridStep(double step) { m_gridStep = step; }
     [[nodiscard]] double gridStep() const noexcept { return m_gridStep; }
     void setPixelSize(double sceneUnitsPerPixel);
@@ -146,6 +153,7 @@ private:
     void highlightSelectedCurves();
     void trackCurrentCurve(const QPointF& pos);
     [[nodiscard]] QPointF snapped(const QPointF& scenePos, Qt::KeyboardModifiers modifiers) const;
+    [[nodiscard]] std::optional<SnapTarget> objectSnap(const QPointF& scenePos, Qt::KeyboardModifiers modifiers) const;
     void beginHandleDrag(const HandleRef& handle, const QPointF& pos, Qt::KeyboardModifiers modifiers);
     void refuseDrag(const model::CurveData& curve);
     void dragTo(const QPointF& pos, Qt::KeyboardModifiers modifiers);
@@ -182,6 +190,9 @@ private:
     QString m_unit;
     QGraphicsEllipseItem* m_cursorMarker = nullptr;
     bool m_track = false;
+    bool m_objectSnap = true;
+    SnapExclusion m_snapExclusion;
+    SnapMarkItem* m_snapMark = nullptr;
     Tool m_tool = Tool::Select;
     engine::CurveKind m_newCurveKind = engine::CurveKind::CatmullRom;
     bool m_snap = false;

@@ -72,6 +72,16 @@ CurveScene::MeasurePick CurveScene::measurePick(const QPointF& pos, Qt::Keyboard
             }
             return pick;
         }
+    if (const auto target = objectSnap(pos, modifiers); target && target->kind != SnapTarget::Kind::Nearest) {
+        pick.at = target->point;
+        pick.scene = target->scene;
+        pick.onCurve = curveAt(target->scene);  // a midpoint or crossing is a place on a curve too
+        if (pick.onCurve)
+            if (const engine::PiecewiseCurve* curve = m_document.solved(pick.onCurve->id);
+                !curve || QLineF(m_projection.toScene(curve->point(pick.onCurve->segment, pick.onCurve->t)), pick.scene).length() > 1e-7 * (1.0 + pick.at.norm()))
+                pick.onCurve.reset();  // it is not on that curve (a control point beside it)
+        return pick;
+    }
     if (auto hit = curveAt(pos))
         if (const engine::PiecewiseCurve* curve = m_document.solved(hit->id)) {
             pick.at = curve->point(hit->segment, hit->t);

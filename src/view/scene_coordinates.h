@@ -53,6 +53,6 @@ struct Projection {
 inline constexpr Projection topView{};
 inline const QColor activePaneColor(60, 130, 220);  // the frame of the active one of Four Views
 
-enum ItemType { CurvePathItemType = 65536 + 1, HandlesItemType, JointMarksItemType, KindGhostsItemType, MeasureItemType };
+enum ItemType { CurvePathItemType = 65536 + 1, HandlesItemType, JointMarksItemType, KindGhostsItemType, MeasureItemType, SnapMarkItemType };
 
 }  // namespace curves::view

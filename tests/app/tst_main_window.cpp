@@ -104,6 +104,7 @@ private slots:
         const QPoint from = toViewport(*window, start);
         drag(viewport(), from, from + QPoint(30, 0));
         const Vec3 moved = curve(0).spec.points[2];
+        QVERIFY(QTest::qWaitForWindowActive(window.get(), 30000));  // shortcuts need it; a loaded sanitizer run is slow
         QTest::keyClick(viewport(), Qt::Key_Z, Qt::ControlModifier);
         QCOMPARE(curve(0).spec.points[2], start);
         QTest::keyClick(viewport(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);

@@ -7,7 +7,9 @@
 
 #include "app/panels/curves_panel.h"
 #include "app/transform_dialog.h"
+#include "view/curve_scene.h"
 #include "view/curve_view.h"
+#include "view/snap_mark_item.h"
 #include "engine/analysis.h"
 
 #include <QCheckBox>
@@ -319,6 +321,47 @@ private slots:
         QTest::keyClick(w->canvas()->coordinateField(), Qt::Key_Escape);
         QVERIFY(!w->canvas()->coordinateField()->isVisible());
         QCOMPARE(w->document().undoStack().count(), 3);  // one step a point
+        test::closeWindow(w);
+    }
+
+    // A point dragged near another curve's end lands on it exactly, the mark saying "end" while
+    // it is held; with Alt held it does not snap; Snap to Objects (Shift+S) turns it off.
+    void draggedPointsSnapToObjects()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto target = w->editor().addCurve(CurveKind::Bezier, {{0, 0, 0}, {10, 20, 0}, {30, 20, 0}, {40, 0, 0}});
+        const auto moved = w->editor().addCurve(CurveKind::Natural, {{0, -30, 0}, {20, -25, 0}, {40, -30, 0}});
+        w->selection().setCurrentCurve(moved);
+        press(*w, "actionZoomToFit");
+        QAction* objects = test::action(*w, "actionSnapToObjects");
+        if (!objects->isChecked())
+            objects->trigger();
+        QWidget* viewport = w->canvas()->viewport();
+        const QPoint from = test::toViewport(*w, {20, -25, 0});
+        const QPoint nearEnd = test::toViewport(*w, {40, 0, 0}) + QPoint(3, 2);
+        test::drag(viewport, from, nearEnd, 10, false);
+        QVERIFY(w->scene()->snapMark().isVisible());
+        QCOMPARE(w->scene()->snapMark().kind(), view::SnapTarget::Kind::End);
+        test::send(viewport, QEvent::MouseButtonRelease, nearEnd, Qt::LeftButton, Qt::NoButton);
+        QCOMPARE(w->document().curve(moved)->spec.points[1], Vec3(40, 0, 0));
+        QVERIFY(!w->scene()->snapMark().isVisible());
+        // with Alt the point goes where the cursor is
+        w->document().undoStack().undo();
+        test::send(viewport, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+        for (int k = 1; k <= 10; ++k)
+            test::send(viewport, QEvent::MouseMove, from + (nearEnd - from) * k / 10, Qt::NoButton, Qt::LeftButton, Qt::AltModifier);
+        test::send(viewport, QEvent::MouseButtonRelease, nearEnd, Qt::LeftButton, Qt::NoButton, Qt::AltModifier);
+        QVERIFY(w->document().curve(moved)->spec.points[1] != Vec3(40, 0, 0));
+        QVERIFY((w->document().curve(moved)->spec.points[1] - Vec3(40, 0, 0)).norm() < 2.0);
+        // off: no snap
+        w->document().undoStack().undo();
+        QTest::keySequence(w.get(), objects->shortcut());
+        QVERIFY(!objects->isChecked());
+        test::drag(viewport, from, nearEnd);
+        QVERIFY(w->document().curve(moved)->spec.points[1] != Vec3(40, 0, 0));
+        QTest::keySequence(w.get(), objects->shortcut());  // back on for the windows after this one
+        Q_UNUSED(target);
         test::closeWindow(w);
     }
 };

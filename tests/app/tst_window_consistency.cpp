@@ -111,7 +111,7 @@ private slots:
         QCOMPARE(curve(0).spec.points.size(), points);
         send(viewport(), QEvent::MouseButtonRelease, grab + QPoint(20, 0), Qt::LeftButton, Qt::NoButton);
         QCOMPARE(stack().count(), 2);
-        QVERIFY(QTest::qWaitForWindowActive(window.get()));  // a loaded sanitizer run can be slow to give it back
+        QVERIFY(QTest::qWaitForWindowActive(window.get(), 30000));  // a loaded sanitizer run can be slow to give it back
         QTest::keyClick(window->canvas(), Qt::Key_Z, Qt::ControlModifier);  // after it, shortcuts work again
         QCOMPARE(stack().index(), 1);
     }

@@ -59,7 +59,8 @@ inline std::unique_ptr<app::MainWindow> shownWindow()
     window->resize(1300, 850);
     window->show();
     window->activateWindow();
-    return QTest::qWaitForWindowExposed(window.get()) && QTest::qWaitForWindowActive(window.get()) ? std::move(window) : nullptr;
+    return QTest::qWaitForWindowExposed(window.get(), 30000) && QTest::qWaitForWindowActive(window.get(), 30000) ? std::move(window)
+                                                                                                        : nullptr;
 }
 
 // Opens a bundled example by file name and lets the fit after opening run from the event loop.

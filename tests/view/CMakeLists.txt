@@ -7,6 +7,7 @@ foreach(test
         tst_handles_item
         tst_curve_scene
         tst_space_camera
-        tst_coordinate_input)
+        tst_coordinate_input
+        tst_object_snap)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::view)
 endforeach()
