@@ -29,6 +29,16 @@ QString joints(app::MainWindow& w)
     return w.propertiesPanel()->findChild<QLabel*>(QStringLiteral("continuity"))->text();
 }
 
+// y = x²/40 for x in [-20, 20] as two exact Bézier pieces (t linear in x), current and fitted.
+model::CurveId addParabola(app::MainWindow& w)
+{
+    const auto id = w.editor().addCurve(CurveKind::Bezier, {{-20, 10, 0}, {-40.0 / 3, 10.0 / 3, 0}, {-20.0 / 3, 0, 0}, {0, 0, 0},
+                                                            {20.0 / 3, 0, 0}, {40.0 / 3, 10.0 / 3, 0}, {20, 10, 0}});
+    w.selection().setCurrentCurve(id);
+    QTest::keySequence(&w, test::action(w, "actionZoomToFit")->shortcut());
+    return id;
+}
+
 }  // namespace
 
 class JudgingTest : public QObject {
@@ -141,10 +151,7 @@ private slots:
     {
         auto w = test::shownWindow();
         QVERIFY(w);
-        const auto id = w->editor().addCurve(CurveKind::Bezier, {{-20, 10, 0}, {-40.0 / 3, 10.0 / 3, 0}, {-20.0 / 3, 0, 0}, {0, 0, 0},
-                                                                 {20.0 / 3, 0, 0}, {40.0 / 3, 10.0 / 3, 0}, {20, 10, 0}});
-        w->selection().setCurrentCurve(id);
-        QTest::keySequence(w.get(), test::action(*w, "actionZoomToFit")->shortcut());
+        const auto id = addParabola(*w);
         QTest::keySequence(w.get(), test::action(*w, "actionMeasureTool")->shortcut());
         QCOMPARE(w->scene()->tool(), view::CurveScene::Tool::Measure);
         QTest::mouseClick(w->canvas()->viewport(), Qt::LeftButton, {}, test::toViewport(*w, {0, 0, 0}));
@@ -174,10 +181,7 @@ private slots:
     {
         auto w = test::shownWindow();
         QVERIFY(w);
-        const auto id = w->editor().addCurve(CurveKind::Bezier, {{-20, 10, 0}, {-40.0 / 3, 10.0 / 3, 0}, {-20.0 / 3, 0, 0}, {0, 0, 0},
-                                                                 {20.0 / 3, 0, 0}, {40.0 / 3, 10.0 / 3, 0}, {20, 10, 0}});
-        w->selection().setCurrentCurve(id);
-        QTest::keySequence(w.get(), test::action(*w, "actionZoomToFit")->shortcut());
+        const auto id = addParabola(*w);
         QAction* show = test::action(*w, "actionCurvatureGraph");
         if (show->isChecked()) {  // the last window's layout showed it: hide it first
             show->trigger();
