@@ -28,3 +28,6 @@ session() {  # name example steps...
     rm -rf "$home" "$out"
 }
 session space-view pipe-route 'wait 2' 'key ctrl+4' 'wait 1' 'drag 800 250 770 235' 'click 902 667' 'wait 1'
+# Judging a curve: Compare Kinds (K), the Curvature panel (Ctrl+Shift+G), a measurement (M) from
+# the second point to the third
+session judging chapter-catmull-rom 'wait 2' 'key k' 'key ctrl+shift+g' 'wait 1' 'key m' 'click 454 342' 'wait 1' 'click 763 136' 'wait 1'
