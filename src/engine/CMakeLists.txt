@@ -2,6 +2,7 @@
 add_library(curves_engine STATIC
     affine_map.cpp
     bezier.cpp
+    bezier_nodes.cpp
     analysis.cpp
     bounds.cpp
     bspline.cpp

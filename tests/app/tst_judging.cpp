@@ -151,7 +151,7 @@ private slots:
     {
         auto w = test::shownWindow();
         QVERIFY(w);
-        const auto id = addParabola(*w);
+        addParabola(*w);
         QTest::keySequence(w.get(), test::action(*w, "actionMeasureTool")->shortcut());
         QCOMPARE(w->scene()->tool(), view::CurveScene::Tool::Measure);
         QTest::mouseClick(w->canvas()->viewport(), Qt::LeftButton, {}, test::toViewport(*w, {0, 0, 0}));

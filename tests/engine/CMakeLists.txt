@@ -17,6 +17,7 @@ foreach(test
         tst_affine_map
         tst_split_join
         tst_kind_comparison
-        tst_curvature_profile)
+        tst_curvature_profile
+        tst_bezier_nodes)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::engine)
 endforeach()
