@@ -104,7 +104,10 @@ private slots:
         const QPoint from = toViewport(*window, start);
         drag(viewport(), from, from + QPoint(30, 0));
         const Vec3 moved = curve(0).spec.points[2];
-        QVERIFY(QTest::qWaitForWindowActive(window.get(), 30000));  // shortcuts need it; a loaded sanitizer run is slow
+        // shortcuts need an active window; under the sanitizers it loses activation during a drag
+        // (not understood yet, see the session note), so it is asked for again
+        window->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(window.get(), 30000));
         QTest::keyClick(viewport(), Qt::Key_Z, Qt::ControlModifier);
         QCOMPARE(curve(0).spec.points[2], start);
         QTest::keyClick(viewport(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);

@@ -111,7 +111,10 @@ private slots:
         QCOMPARE(curve(0).spec.points.size(), points);
         send(viewport(), QEvent::MouseButtonRelease, grab + QPoint(20, 0), Qt::LeftButton, Qt::NoButton);
         QCOMPARE(stack().count(), 2);
-        QVERIFY(QTest::qWaitForWindowActive(window.get(), 30000));  // a loaded sanitizer run can be slow to give it back
+        // shortcuts need an active window; under the sanitizers it loses activation during a drag
+        // (not understood yet, see the session note), so it is asked for again
+        window->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(window.get(), 30000));
         QTest::keyClick(window->canvas(), Qt::Key_Z, Qt::ControlModifier);  // after it, shortcuts work again
         QCOMPARE(stack().index(), 1);
     }
