@@ -43,16 +43,20 @@ std::optional<engine::Vec3> crossing(const Projection& view, Near a, Near b)
     return std::nullopt;
 }
 
-// The place of a segment halfway along its length.
+// The place of a segment halfway along its length: Newton's method on s(t) = half, s'(t) = |P'(t)|
+// (a few arc-length integrals on every mouse move, not the forty of a bisection).
 double midLength(const engine::PiecewiseCurve& curve, int segment)
 {
-    const double half = 0.5 * engine::arcLength(curve, segment);
-    double lo = 0.0, hi = 1.0;
-    for (int i = 0; i < 40; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (engine::arcLength(curve, segment, 0.0, segment, mid) < half ? lo : hi) = mid;
+    const double whole = engine::arcLength(curve, segment);
+    double t = 0.5;
+    for (int i = 0; i < 8 && whole > 0.0; ++i) {
+        const double f = engine::arcLength(curve, segment, 0.0, segment, t) - 0.5 * whole;
+        const double speed = curve.derivative(segment, t).norm();
+        if (std::abs(f) <= 1e-13 * whole || !(speed > 0.0))
+            break;
+        t = std::clamp(t - f / speed, 0.0, 1.0);
     }
-    return 0.5 * (lo + hi);
+    return t;
 }
 
 }  // namespace
