@@ -137,6 +137,8 @@ private:
     void duplicateSelection();
     void splitAtSelectedPoint();
     void joinSelectedCurves();
+    void setSelectedNodeType(engine::NodeType type);
+    void updateNodeTypeActions(const model::CurveData* current);
     void reportSplit(const QString& name, const std::optional<model::Editor::SplitOutcome>& outcome);
     // main_window_files.cpp
     void newDocument();

@@ -200,6 +200,7 @@ void MainWindow::updateActions()
     m_ui->actionDuplicate->setEnabled(c != nullptr);
     m_ui->actionSplit->setEnabled(editable && m_selection->points().size() == 1);
     m_ui->actionJoin->setEnabled(m_selection->curves().size() == 2);
+    updateNodeTypeActions(c);
 }
 
 void MainWindow::deleteSelection()
@@ -268,6 +269,8 @@ void MainWindow::showContextMenu(const QPoint& screenPos, model::CurveId curve, 
         });
         split->setEnabled(!c->locked);
         menu.addMenu(m_ui->menuTransform);
+        if (c->spec.kind == engine::CurveKind::Bezier)
+            menu.addMenu(m_ui->menuNodeType);
     } else if (c) {
         QAction* insert = menu.addAction(tr("Insert Point Here"), this, [this, curve, segment, t] {
             if (auto index = m_editor.insertPointOnCurve(curve, segment, t))

@@ -7,10 +7,12 @@
 
 #include "app/transform_dialog.h"
 #include "engine/analysis.h"
+#include "engine/bezier_nodes.h"
 #include "model/kind_names.h"
 #include "ui_main_window.h"
 #include "view/curve_scene.h"
 
+#include <QActionGroup>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QStatusBar>
@@ -188,6 +190,42 @@ void MainWindow::joinSelectedCurves()
         statusBar()->showMessage(tr("These curves cannot be joined: %1").arg(why), 8000);
 }
 
+void MainWindow::setSelectedNodeType(engine::NodeType type)
+{
+    const model::CurveData* c = m_document.curve(m_selection->currentCurve());
+    if (!c)
+        return;
+    if (c->spec.kind != engine::CurveKind::Bezier) {
+        statusBar()->showMessage(tr("Node types belong to Bézier curves: convert %1 to Bézier first").arg(c->name), 6000);
+        return;
+    }
+    if (!m_editor.setNodeType(c->id, m_selection->points(), type))
+        statusBar()->showMessage(tr("Select the nodes (or their handles) to change first"), 6000);
+    updateActions();  // a refused change leaves the check marks as they were
+}
+
+void MainWindow::updateNodeTypeActions(const model::CurveData* c)
+{
+    const bool bezier = c && !c->locked && c->spec.kind == engine::CurveKind::Bezier && !m_selection->points().empty();
+    m_ui->menuNodeType->setEnabled(bezier);
+    // the selection's one type is checked; a mixed selection checks none
+    std::optional<engine::NodeType> shared;
+    bool mixed = false;
+    if (bezier) {
+        const int n = static_cast<int>(c->spec.points.size());
+        for (int i : m_selection->points()) {
+            const int anchor = i % 3 == 0 ? i : (i % 3 == 1 ? i - 1 : (i + 1) % n);
+            const engine::NodeType type = engine::nodeTypeAt(c->spec, anchor);
+            mixed = mixed || (shared && *shared != type);
+            shared = type;
+        }
+    }
+    for (QAction* a : m_ui->menuNodeType->actions()) {
+        a->setEnabled(bezier);
+        a->setChecked(bezier && !mixed && shared && a->data().toInt() == static_cast<int>(*shared));
+    }
+}
+
 void MainWindow::connectShapeActions()
 {
     Ui::MainWindow& ui = *m_ui;
@@ -204,6 +242,16 @@ void MainWindow::connectShapeActions()
     connect(ui.actionDuplicate, &QAction::triggered, this, &MainWindow::duplicateSelection);
     connect(ui.actionSplit, &QAction::triggered, this, &MainWindow::splitAtSelectedPoint);
     connect(ui.actionJoin, &QAction::triggered, this, &MainWindow::joinSelectedCurves);
+    auto* nodeTypes = new QActionGroup(this);
+    nodeTypes->setExclusionPolicy(QActionGroup::ExclusionPolicy::ExclusiveOptional);  // none for a mixed selection
+    const std::pair<QAction*, engine::NodeType> types[] = {{ui.actionNodeCorner, engine::NodeType::Corner},
+                                                           {ui.actionNodeSmooth, engine::NodeType::Smooth},
+                                                           {ui.actionNodeSymmetric, engine::NodeType::Symmetric}};
+    for (const auto& [action, type] : types) {
+        nodeTypes->addAction(action);
+        action->setData(static_cast<int>(type));
+        connect(action, &QAction::triggered, this, [this, type] { setSelectedNodeType(type); });
+    }
     connect(m_selection.get(), &model::Selection::curvesSelectionChanged, this, &MainWindow::updateActions);
 }
 

@@ -1,5 +1,7 @@
 #include "engine/bezier_nodes.h"
 
+#include <Eigen/Geometry>  // cross
+
 #include <algorithm>
 #include <cmath>
 
@@ -83,11 +85,110 @@ NodeType detectedNodeType(const CurveSpec& spec, int anchor, double angleToleran
     const double inLength = in.norm(), outLength = out.norm();
     if (!(inLength > 0.0) || !(outLength > 0.0))
         return NodeType::Corner;
-    const double cosine = std::clamp(-in.dot(out) / (inLength * outLength), -1.0, 1.0);
-    if (std::acos(cosine) > angleTolerance)
+    // the angle between `out` and the reversed `in`, by atan2: acos loses small angles to rounding
+    if (std::atan2(in.cross(out).norm(), -in.dot(out)) > angleTolerance)
         return NodeType::Corner;
     return std::abs(inLength - outLength) <= lengthTolerance * std::max(inLength, outLength) ? NodeType::Symmetric
                                                                                               : NodeType::Smooth;
+}
+
+namespace {
+
+// One spelling for each set of types: no list when every node is a corner.
+void dropAllCorners(std::vector<NodeType>& nodes)
+{
+    if (std::all_of(nodes.begin(), nodes.end(), [](NodeType t) { return t == NodeType::Corner; }))
+        nodes.clear();
+}
+
+}  // namespace
+
+int anchorCount(const CurveSpec& spec) noexcept
+{
+    return (static_cast<int>(spec.points.size()) + 2) / 3;
+}
+
+NodeType nodeTypeAt(const CurveSpec& spec, int anchor) noexcept
+{
+    if (spec.kind != CurveKind::Bezier || anchor < 0 || anchor % 3 != 0)
+        return NodeType::Corner;
+    const std::size_t slot = std::size_t(anchor / 3);
+    return slot < spec.nodes.size() ? spec.nodes[slot] : NodeType::Corner;
+}
+
+void setNodeType(CurveSpec& spec, int anchor, NodeType type)
+{
+    if (spec.kind != CurveKind::Bezier || anchor < 0 || anchor % 3 != 0 || anchor >= int(spec.points.size()))
+        return;
+    spec.nodes.resize(std::size_t(anchorCount(spec)), NodeType::Corner);
+    spec.nodes[std::size_t(anchor / 3)] = type;
+    dropAllCorners(spec.nodes);
+}
+
+void fitNodes(CurveSpec& spec)
+{
+    if (spec.kind != CurveKind::Bezier)
+        spec.nodes.clear();
+    else if (!spec.nodes.empty())
+        spec.nodes.resize(std::size_t(anchorCount(spec)), NodeType::Corner);
+    dropAllCorners(spec.nodes);
+}
+
+std::vector<NodeType> detectedNodes(const CurveSpec& spec)
+{
+    std::vector<NodeType> out;
+    if (spec.kind != CurveKind::Bezier)
+        return out;
+    out.reserve(std::size_t(anchorCount(spec)));
+    for (int a = 0; a < int(spec.points.size()); a += 3)
+        out.push_back(detectedNodeType(spec, a, 1e-7, 1e-7));  // what rounding leaves of exact geometry
+    dropAllCorners(out);
+    return out;
+}
+
+namespace {
+
+// The anchors among points [first, first + count): their slots [begin, end) in the node list.
+std::pair<std::size_t, std::size_t> anchorSlots(int first, int count)
+{
+    const int begin = (std::max(first, 0) + 2) / 3, end = (std::max(first + count, 0) + 2) / 3;
+    return {std::size_t(begin), std::size_t(std::max(begin, end))};
+}
+
+}  // namespace
+
+void insertNodes(CurveSpec& spec, int first, int count, const std::vector<NodeType>& types)
+{
+    if (spec.kind != CurveKind::Bezier || (spec.nodes.empty() && types.empty()))
+        return;
+    const auto [begin, end] = anchorSlots(first, count);
+    const std::size_t before = std::size_t(anchorCount(spec)) - (end - begin);  // the anchors there were
+    spec.nodes.resize(before, NodeType::Corner);
+    std::vector<NodeType> inserted(end - begin, NodeType::Corner);
+    std::copy_n(types.begin(), std::min(types.size(), inserted.size()), inserted.begin());
+    spec.nodes.insert(spec.nodes.begin() + std::ptrdiff_t(std::min(begin, before)), inserted.begin(), inserted.end());
+    dropAllCorners(spec.nodes);
+}
+
+std::vector<NodeType> nodesAmong(const CurveSpec& spec, int first, int count)
+{
+    const auto [begin, end] = anchorSlots(first, count);
+    std::vector<NodeType> out;
+    if (spec.nodes.empty())
+        return out;
+    for (std::size_t slot = begin; slot < end; ++slot)
+        out.push_back(nodeTypeAt(spec, int(3 * slot)));
+    return out;
+}
+
+void eraseNodes(CurveSpec& spec, int first, int count)
+{
+    if (spec.kind != CurveKind::Bezier || spec.nodes.empty())
+        return;
+    const auto [begin, end] = anchorSlots(first, count);
+    const std::size_t from = std::min(begin, spec.nodes.size()), to = std::min(end, spec.nodes.size());
+    spec.nodes.erase(spec.nodes.begin() + std::ptrdiff_t(from), spec.nodes.begin() + std::ptrdiff_t(to));
+    dropAllCorners(spec.nodes);
 }
 
 }  // namespace curves::engine

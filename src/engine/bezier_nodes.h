@@ -10,11 +10,30 @@
 
 namespace curves::engine {
 
-enum class NodeType { Corner, Smooth, Symmetric };
 
 // The letters of the file format and of Inkscape's sodipodi:nodetypes: 'c', 's', 'z'.
 [[nodiscard]] char nodeLetter(NodeType type) noexcept;
 [[nodiscard]] std::optional<NodeType> nodeFromLetter(char letter) noexcept;
+
+// How many anchors a Bézier spec has: one per three points, and the last point of an open curve.
+[[nodiscard]] int anchorCount(const CurveSpec& spec) noexcept;
+// The type of the anchor at point index `anchor`: a corner where the spec stores none.
+[[nodiscard]] NodeType nodeTypeAt(const CurveSpec& spec, int anchor) noexcept;
+// Sets the type of the anchor at point index `anchor` (storing corners for the others if the
+// spec had no types yet). Nothing for a handle or an index past the end.
+void setNodeType(CurveSpec& spec, int anchor, NodeType type);
+// The nodes made to fit the points: none for other kinds, and for a Bézier spec whose list has
+// the wrong length (after an edit that did not keep them) corners appended or the tail cut.
+void fitNodes(CurveSpec& spec);
+// The types the geometry shows at every anchor (detectedNodeType): for a curve just made Bézier.
+[[nodiscard]] std::vector<NodeType> detectedNodes(const CurveSpec& spec);
+// Keeping the types in step when points [first, first + count) are inserted into (after the
+// points were) or removed from (before) a Bézier spec: the anchors among them. A Bézier edit
+// inserts and removes whole anchor, control, control groups, so the others keep their types.
+// `types` are the inserted anchors' (missing ones are corners).
+void insertNodes(CurveSpec& spec, int first, int count, const std::vector<NodeType>& types);
+[[nodiscard]] std::vector<NodeType> nodesAmong(const CurveSpec& spec, int first, int count);
+void eraseNodes(CurveSpec& spec, int first, int count);
 
 // The handles of the anchor at point index `anchor` (a multiple of 3): before and after it, or
 // -1 where an open curve ends.

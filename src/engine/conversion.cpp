@@ -1,5 +1,7 @@
 #include "engine/conversion.h"
 
+#include "engine/bezier_nodes.h"
+
 #include <algorithm>
 
 namespace curves::engine {
@@ -54,10 +56,12 @@ CurveSpec convertedSpec(const CurveSpec& spec, const PiecewiseCurve& curve, Curv
     if (target == spec.kind)
         return out;
     const bool solved = curve.segmentCount() > 0;
+    out.nodes.clear();
     if (target == CurveKind::Bezier) {
         if (solved)
             out.points = bezierPoints(curve, spec.closed);
         out.tangents.clear();
+        out.nodes = detectedNodes(out);  // a C1 kind's joints become smooth or symmetric nodes
         return out;
     }
     if (spec.kind == CurveKind::Bezier)
@@ -94,6 +98,7 @@ std::optional<CurveSpec> reversedSpec(const CurveSpec& spec)
     CurveSpec out = spec;
     std::reverse(out.points.begin(), out.points.end());
     std::reverse(out.tangents.begin(), out.tangents.end());
+    std::reverse(out.nodes.begin(), out.nodes.end());
     for (Vec3& m : out.tangents)
         m = -m;
     if (spec.closed && !out.points.empty()) {
@@ -101,6 +106,8 @@ std::optional<CurveSpec> reversedSpec(const CurveSpec& spec)
         std::rotate(out.points.rbegin(), out.points.rbegin() + 1, out.points.rend());
         if (!out.tangents.empty())
             std::rotate(out.tangents.rbegin(), out.tangents.rbegin() + 1, out.tangents.rend());
+        if (!out.nodes.empty())
+            std::rotate(out.nodes.rbegin(), out.nodes.rbegin() + 1, out.nodes.rend());
     }
     std::swap(out.start, out.end);
     out.start.derivative = -out.start.derivative;
@@ -133,6 +140,7 @@ PointInsertion insertedOnCurve(const CurveSpec& spec, const PiecewiseCurve& curv
         points[static_cast<std::size_t>((base + 2) % n)] = right.c2;
         const Vec3 inserted[3] = {left.c2, left.p3, right.c1};
         points.insert(points.begin() + base + 2, std::begin(inserted), std::end(inserted));
+        insertNodes(result.spec, base + 2, 3, {NodeType::Smooth});  // de Casteljau's handles are collinear
         result.index = base + 3;
         return result;
     }

@@ -21,6 +21,10 @@ struct EndCondition {
     friend bool operator==(const EndCondition&, const EndCondition&) = default;
 };
 
+// A Bézier anchor's node type, as vector editors have them (engine/bezier_nodes.h): how its two
+// handles move together when one is dragged. Editing semantics only: the curve ignores it.
+enum class NodeType : unsigned char { Corner, Smooth, Symmetric };
+
 struct CurveSpec {
     CurveKind kind = CurveKind::Natural;
     bool closed = false;
@@ -30,6 +34,7 @@ struct CurveSpec {
     EndCondition start, end;
     std::vector<Vec3> points;
     std::vector<Vec3> tangents;  // hermite only: dP/dt at each point
+    std::vector<NodeType> nodes;  // bezier only: one per anchor (points 0, 3, ...), or none when all are corners
 
     friend bool operator==(const CurveSpec&, const CurveSpec&) = default;
 };

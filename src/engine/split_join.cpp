@@ -1,5 +1,6 @@
 #include "engine/split_join.h"
 
+#include "engine/bezier_nodes.h"
 #include "engine/conversion.h"
 #include "engine/knots.h"
 
@@ -80,11 +81,20 @@ std::optional<SplitResult> splitBezierAtAnchor(const CurveSpec& spec, int index)
     const int n = static_cast<int>(spec.points.size());
     if (index % 3 != 0 || index < 0 || index >= n)
         return std::nullopt;
+    CurveSpec typed = spec;
+    fitNodes(typed);
+    const auto nodes = [](std::vector<NodeType> kept, CurveSpec part) {
+        part.nodes = std::move(kept);
+        fitNodes(part);
+        return part;
+    };
+    const int slot = index / 3, last = anchorCount(spec) - 1;
     if (spec.closed)
-        return SplitResult{{part(spec, openedAt(spec.points, index), {})}, Fidelity::Exact};
+        return SplitResult{{nodes(openedAt(typed.nodes, slot), part(spec, openedAt(spec.points, index), {}))}, Fidelity::Exact};
     if (index == 0 || index == n - 1)
         return std::nullopt;
-    return SplitResult{{part(spec, slice(spec.points, 0, index), {}), part(spec, slice(spec.points, index, n - 1), {})},
+    return SplitResult{{nodes(slice(typed.nodes, 0, slot), part(spec, slice(spec.points, 0, index), {})),
+                        nodes(slice(typed.nodes, slot, last), part(spec, slice(spec.points, index, n - 1), {}))},
                        Fidelity::Exact};
 }
 
@@ -235,6 +245,19 @@ std::optional<CurveSpec> joined(const CurveSpec& first, const CurveSpec& second,
             out.points[first.points.size()] += meet - to;
     } else {
         out.points.insert(out.points.end(), second.points.begin() + 1, second.points.end());
+    }
+    if (first.kind == CurveKind::Bezier && (!first.nodes.empty() || !second.nodes.empty())) {
+        // each keeps its types; the merged anchor's is what its two handles now show
+        CurveSpec a = first, b = second;
+        fitNodes(a);
+        fitNodes(b);
+        a.nodes.resize(std::size_t(anchorCount(a)), NodeType::Corner);
+        b.nodes.resize(std::size_t(anchorCount(b)), NodeType::Corner);
+        out.nodes = a.nodes;
+        out.nodes.insert(out.nodes.end(), b.nodes.begin() + 1, b.nodes.end());
+        if (!out.nodes.empty())
+            out.nodes[a.nodes.size() - 1] = detectedNodeType(out, 3 * (int(a.nodes.size()) - 1), 1e-7, 1e-7);
+        fitNodes(out);
     }
     if (first.kind == CurveKind::Hermite && !first.tangents.empty() && !second.tangents.empty()) {
         out.tangents.back() = 0.5 * (first.tangents.back() + second.tangents.front());

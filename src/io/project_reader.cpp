@@ -2,6 +2,7 @@
 
 #include "io/json_syntax_error.h"
 
+#include "engine/bezier_nodes.h"
 #include "engine/piecewise_curve.h"
 #include "engine/validate.h"
 
@@ -254,7 +255,7 @@ private:
             throw Failure{path, tr("expected a curve object, got %1").arg(describe(v))};
         const QJsonObject o = v.toObject();
         checkKeys(o, path, {"name", "kind", "closed", "dimension", "parameterization", "tension", "start", "end",
-                            "points", "tangents", "style", "visible", "locked"});
+                            "points", "tangents", "nodes", "style", "visible", "locked"});
         model::CurveData c;
         auto field = [&](const char* key) { return member(path, QLatin1String(key)); };
         auto has = [&](const char* key) { return o.contains(QLatin1String(key)); };
@@ -292,6 +293,9 @@ private:
         }
         if (has("tension"))
             spec.tension = model::canonical(number(get("tension"), field("tension")));
+        if (has("nodes") && spec.kind == engine::CurveKind::Bezier)
+            spec.nodes = nodeTypes(get("nodes"), field("nodes"), spec);
+        engine::fitNodes(spec);  // all corners: no list, as the document keeps it
         if (has("style"))
             c.style = style(get("style"), field("style"));
         if (has("visible"))
@@ -299,6 +303,27 @@ private:
         if (has("locked"))
             c.locked = boolean(get("locked"), field("locked"));
         return c;
+    }
+
+    // One letter per anchor, as Inkscape's sodipodi:nodetypes: "cszc".
+    static std::vector<engine::NodeType> nodeTypes(const QJsonValue& v, const QString& path, const engine::CurveSpec& spec)
+    {
+        const int anchors = engine::anchorCount(spec);
+        if (!v.isString())
+            throw Failure{path, tr("expected a string of node letters like \"csz\", got %1").arg(describe(v))};
+        const QString letters = v.toString();
+        if (letters.size() != anchors)
+            throw Failure{path, tr("a Bézier curve of %1 points has %2 nodes, got %3 letters").arg(spec.points.size()).arg(anchors).arg(letters.size())};
+        std::vector<engine::NodeType> types;
+        types.reserve(std::size_t(anchors));
+        for (qsizetype i = 0; i < letters.size(); ++i) {
+            const QChar letter = letters.at(i);
+            const auto type = letter.unicode() < 128 ? engine::nodeFromLetter(char(letter.unicode())) : std::nullopt;
+            if (!type)
+                throw Failure{index(path, i), tr("expected c (corner), s (smooth) or z (symmetric), got \"%1\"").arg(letter)};
+            types.push_back(*type);
+        }
+        return types;
     }
 
     QString m_source;

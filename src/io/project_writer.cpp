@@ -1,5 +1,6 @@
 #include "io/project_writer.h"
 
+#include "engine/bezier_nodes.h"
 #include "engine/curve_kind.h"
 #include "io/project_reader.h"
 
@@ -117,6 +118,12 @@ QByteArray curve(const model::CurveData& c)
     out += line("points", vectorList(s.points, s.dimension, in));
     if (!s.tangents.empty())
         out += line("tangents", vectorList(s.tangents, s.dimension, in));
+    if (s.kind == engine::CurveKind::Bezier && !s.nodes.empty()) {
+        QByteArray letters;
+        for (engine::NodeType type : s.nodes)
+            letters += engine::nodeLetter(type);
+        out += line("nodes", '"' + letters + '"');
+    }
     out += line("style", "{\"color\": " + ('"' + colorText(c.style.color) + '"') + ", \"width\": " +
                              formatNumber(c.style.width) + "}");
     out += line("visible", c.visible ? "true" : "false");

@@ -1,5 +1,7 @@
 #include "model/document.h"
 
+#include "engine/bezier_nodes.h"
+
 #include <QtGlobal>
 
 #include <algorithm>
@@ -31,6 +33,8 @@ CurveChanges specChanges(const engine::CurveSpec& a, const engine::CurveSpec& b)
         c |= CurveChange::EndConditions;
     if (a.points != b.points || a.tangents != b.tangents)
         c |= CurveChange::Points;
+    if (a.nodes != b.nodes)
+        c |= CurveChange::Nodes;
     return c;
 }
 
@@ -116,6 +120,7 @@ void Document::insertCurve(CurveData curve, int row)
         curve.id = allocateId();
     emit curveAboutToBeInserted(row);
     const CurveId id = curve.id;
+    engine::fitNodes(curve.spec);
     m_geometry.insert(m_geometry.begin() + row, solve(curve.spec));
     m_project.curves.insert(m_project.curves.begin() + row, std::move(curve));
     emit curveInserted(id, row);
@@ -203,6 +208,7 @@ void Document::insertPoints(CurveId id, std::span<const PointRun> runs)
             for (std::size_t k = 0; k < run.tangents.size(); ++k, ++m)
                 *m = canonical(*m);
         }
+        engine::insertNodes(spec, run.index, count, run.nodes);
         if (notify)
             emit pointsInserted(id, run.index, count);
     }
@@ -222,6 +228,7 @@ void Document::removePoints(CurveId id, std::span<const PointRun> runs)
         const int count = static_cast<int>(run->points.size());
         if (notify)
             emit pointsAboutToBeRemoved(id, run->index, count);
+        engine::eraseNodes(spec, run->index, count);
         spec.points.erase(spec.points.begin() + run->index, spec.points.begin() + run->index + count);
         const int t = std::min<int>(run->index, int(spec.tangents.size()));
         const int tEnd = std::min<int>(run->index + count, int(spec.tangents.size()));
@@ -244,12 +251,25 @@ void Document::setSpec(CurveId id, engine::CurveSpec spec)
         p = canonical(p);
     for (engine::Vec3& m : spec.tangents)
         m = canonical(m);
+    engine::fitNodes(spec);
     const CurveChanges changes = specChanges(current, spec);
     if (!changes)
         return;
     current = std::move(spec);
     resolveAll(row);
     emit curveChanged(id, changes);
+}
+
+void Document::setNodes(CurveId id, std::vector<engine::NodeType> nodes)
+{
+    const int row = requireRow(id);
+    if (row < 0)
+        return;
+    auto& spec = m_project.curves[static_cast<std::size_t>(row)].spec;
+    std::swap(spec.nodes, nodes);
+    engine::fitNodes(spec);
+    if (spec.nodes != nodes)
+        emit curveChanged(id, CurveChange::Nodes);
 }
 
 void Document::setProperties(CurveId id, const CurveProperties& properties)

@@ -29,13 +29,16 @@ enum class CurveChange : unsigned {
     Style = 1u << 8,
     Visibility = 1u << 9,
     Lock = 1u << 10,
+    Nodes = 1u << 11,  // Bézier node types
 };
 Q_DECLARE_FLAGS(CurveChanges, CurveChange)
 
-// A contiguous run of points (and their Hermite tangents) starting at `index`.
+// A contiguous run of points (and their Hermite tangents, or the node types of the Bézier anchors
+// among them) starting at `index`.
 struct PointRun {
     int index = 0;
     std::vector<engine::Vec3> points, tangents;
+    std::vector<engine::NodeType> nodes;
     friend bool operator==(const PointRun&, const PointRun&) = default;
 };
 
@@ -77,6 +80,7 @@ public:
     void removePoints(CurveId id, std::span<const PointRun> runs);
     static constexpr int maxNotifiedRuns = 8;
     void setSpec(CurveId id, engine::CurveSpec spec);
+    void setNodes(CurveId id, std::vector<engine::NodeType> nodes);  // Bézier node types: no re-solve
     void setName(CurveId id, QString name);
     void setStyle(CurveId id, CurveStyle style);
     void setVisible(CurveId id, bool visible);

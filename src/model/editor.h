@@ -46,6 +46,9 @@ public:
     [[nodiscard]] std::unique_ptr<PointDrag> beginPointDrag(CurveId id, std::vector<int> indices);
     [[nodiscard]] std::unique_ptr<PointDrag> beginTangentDrag(CurveId id, int index);
     bool deletePoints(CurveId id, std::vector<int> indices);
+    // The Bézier nodes at `points` (a handle standing for its anchor) become `type`, their
+    // handles lined up (smooth) and evened out (symmetric) at once: one step.
+    bool setNodeType(CurveId id, const std::vector<int>& points, engine::NodeType type);
 
     // options (editor_properties.cpp)
     bool convertKind(CurveId id, engine::CurveKind kind);

@@ -3,10 +3,12 @@
 
 #include "model/editor.h"
 
+#include "engine/bezier_nodes.h"
 #include "engine/conversion.h"
 #include "model/commands/insert_points_command.h"
 #include "model/commands/move_points_command.h"
 #include "model/commands/remove_points_command.h"
+#include "model/commands/set_attribute_command.h"
 #include "model/commands/set_spec_command.h"
 #include "model/point_drag.h"
 #include "model/macro_guard.h"
@@ -78,6 +80,48 @@ std::vector<int> expandedForBezier(const engine::CurveSpec& spec, const std::vec
     return out;
 }
 
+// What a drag of Bézier points moves besides them, appending those points to `indices`: a dragged
+// anchor carries its handles, a dragged handle of a smooth or symmetric node turns its partner.
+std::vector<PointDrag::Follower> nodeFollowers(const engine::CurveSpec& spec, std::vector<int>& indices)
+{
+    using Follower = PointDrag::Follower;
+    std::vector<Follower> followers;
+    if (spec.kind != CurveKind::Bezier)
+        return followers;
+    const int n = static_cast<int>(spec.points.size());
+    const std::vector<int> dragged = indices;
+    std::vector<bool> moving(std::size_t(n), false);
+    for (int i : dragged)
+        moving[std::size_t(i)] = true;
+    const auto follow = [&](int point, Follower f) {
+        if (point < 0 || moving[std::size_t(point)])
+            return;
+        moving[std::size_t(point)] = true;
+        indices.push_back(point);
+        followers.push_back(f);
+    };
+    for (int lead = 0; lead < int(dragged.size()); ++lead) {
+        const int i = dragged[std::size_t(lead)];
+        if (i % 3 == 0) {
+            const engine::AnchorHandles h = engine::handlesOf(spec, i);
+            follow(h.in, {Follower::Rule::Carried, lead});
+            follow(h.out, {Follower::Rule::Carried, lead});
+        }
+    }
+    for (int lead = 0; lead < int(dragged.size()); ++lead) {
+        const int i = dragged[std::size_t(lead)];
+        if (i % 3 == 0)
+            continue;
+        const int anchor = i % 3 == 1 ? i - 1 : (i + 1) % n;
+        const engine::NodeType type = engine::nodeTypeAt(spec, anchor);
+        if (moving[std::size_t(anchor)] || type == engine::NodeType::Corner)
+            continue;
+        const engine::AnchorHandles h = engine::handlesOf(spec, anchor);
+        follow(h.in == i ? h.out : h.in, {Follower::Rule::Partner, lead, anchor, type});
+    }
+    return followers;
+}
+
 bool validIndices(std::size_t size, const std::vector<int>& indices)
 {
     return std::all_of(indices.begin(), indices.end(), [size](int i) { return i >= 0 && std::size_t(i) < size; });
@@ -97,7 +141,7 @@ bool Editor::appendPoint(CurveId id, const Vec3& p)
     const engine::CurveSpec& spec = c->spec;
     const int n = static_cast<int>(spec.points.size());
     const Vec3 point = spec.dimension == 2 ? Vec3(p.x(), p.y(), 0.0) : p;
-    PointRun run{n, {point}, {}};
+    PointRun run{n, {point}, {}, {}};
     if (spec.kind == CurveKind::Bezier && n > 0) {
         // a new anchor with straight controls; a closed curve gets it before its closing segment
         const int anchor = spec.closed ? n - 3 : n - 1;
@@ -122,7 +166,7 @@ bool Editor::insertPoint(CurveId id, int index, const Vec3& p)
     const engine::CurveSpec& spec = c->spec;
     index = std::clamp(index, 0, static_cast<int>(spec.points.size()));
     const Vec3 point = spec.dimension == 2 ? Vec3(p.x(), p.y(), 0.0) : p;
-    PointRun run{index, {point}, {}};
+    PointRun run{index, {point}, {}, {}};
     if (spec.kind == CurveKind::Hermite)
         run.tangents = {neighbourTangent(spec, index)};
     m_document.undoStack().push(new InsertPointsCommand(m_document, id, {run}, tr("Insert point %1").arg(index)));
@@ -138,7 +182,7 @@ std::optional<int> Editor::insertPointOnCurve(CurveId id, int segment, double t)
     const engine::PointInsertion insertion = engine::insertedOnCurve(c->spec, *curve, segment, t);
     const QString text = tr("Insert point on %1").arg(c->name);
     if (c->spec.kind != CurveKind::Bezier) {
-        PointRun run{insertion.index, {insertion.spec.points[static_cast<std::size_t>(insertion.index)]}, {}};
+        PointRun run{insertion.index, {insertion.spec.points[static_cast<std::size_t>(insertion.index)]}, {}, {}};
         if (c->spec.kind == CurveKind::Hermite)
             run.tangents = {insertion.spec.tangents[static_cast<std::size_t>(insertion.index)]};
         m_document.undoStack().push(new InsertPointsCommand(m_document, id, {run}, text));
@@ -153,7 +197,9 @@ std::optional<int> Editor::insertPointOnCurve(CurveId id, int segment, double t)
     const MacroGuard macro(m_document.undoStack(), text);
     m_document.undoStack().push(new MovePointsCommand(m_document, id, MovePointsCommand::Target::Points, controls,
                                                       moved, text));
-    PointRun run{base + 2, {insertion.spec.points.begin() + base + 2, insertion.spec.points.begin() + base + 5}, {}};
+    // the new anchor is smooth: de Casteljau's handles are collinear
+    PointRun run{base + 2, {insertion.spec.points.begin() + base + 2, insertion.spec.points.begin() + base + 5}, {},
+                 {engine::NodeType::Smooth}};
     m_document.undoStack().push(new InsertPointsCommand(m_document, id, {run}, text));
     return insertion.index;
 }
@@ -195,11 +241,12 @@ std::unique_ptr<PointDrag> Editor::beginPointDrag(CurveId id, std::vector<int> i
     if (!c || indices.empty() || !validIndices(c->spec.points.size(), indices))
         return nullptr;
     const QString text = pointsText("Move point %1", "Move %1 points", indices);
+    std::vector<PointDrag::Follower> followers = nodeFollowers(c->spec, indices);
     std::vector<Vec3> here;
     for (int i : indices)
         here.push_back(c->spec.points[static_cast<std::size_t>(i)]);
     return std::make_unique<PointDrag>(m_document, std::make_unique<MovePointsCommand>(
-        m_document, id, MovePointsCommand::Target::Points, std::move(indices), std::move(here), text));
+        m_document, id, MovePointsCommand::Target::Points, std::move(indices), std::move(here), text), std::move(followers));
 }
 
 std::unique_ptr<PointDrag> Editor::beginTangentDrag(CurveId id, int index)
@@ -235,10 +282,53 @@ bool Editor::deletePoints(CurveId id, std::vector<int> indices)
                 kept.push_back(spec.points[static_cast<std::size_t>(i)]);
         std::rotate(kept.begin(), kept.begin() + 1, kept.end());  // start at the next anchor
         spec.points = std::move(kept);
+        engine::eraseNodes(spec, 0, 1);  // the others keep their types, one place on
         m_document.undoStack().push(new SetSpecCommand(m_document, id, std::move(spec), text));
         return true;
     }
     m_document.undoStack().push(new RemovePointsCommand(m_document, id, std::move(indices), text));
+    return true;
+}
+
+bool Editor::setNodeType(CurveId id, const std::vector<int>& points, engine::NodeType type)
+{
+    const CurveData* c = editable(id);
+    if (!c || c->spec.kind != CurveKind::Bezier)
+        return false;
+    const int n = static_cast<int>(c->spec.points.size());
+    std::vector<int> anchors;  // a selected handle stands for the node it belongs to
+    for (int i : points)
+        if (i >= 0 && i < n)
+            anchors.push_back(i % 3 == 0 ? i : (i % 3 == 1 ? i - 1 : (i + 1) % n));
+    std::sort(anchors.begin(), anchors.end());
+    anchors.erase(std::unique(anchors.begin(), anchors.end()), anchors.end());
+    if (anchors.empty())
+        return false;
+    engine::CurveSpec spec = c->spec;
+    for (int a : anchors) {
+        engine::setNodeType(spec, a, type);
+        engine::enforceNodeType(spec, a, type);  // the handles line up (and even out) at once
+    }
+    if (spec == c->spec)
+        return true;  // already so
+    std::vector<int> moved;  // the handles lined up: a move, so the selection and every view keep their points
+    std::vector<Vec3> to;
+    for (std::size_t i = 0; i < spec.points.size(); ++i)
+        if (spec.points[i] != c->spec.points[i]) {
+            moved.push_back(int(i));
+            to.push_back(spec.points[i]);
+        }
+    static const char* const names[] = {QT_TRANSLATE_NOOP("Editor", "corner"), QT_TRANSLATE_NOOP("Editor", "smooth"),
+                                        QT_TRANSLATE_NOOP("Editor", "symmetric")};
+    const QString name = tr(names[static_cast<int>(type)]);
+    const QString text = anchors.size() == 1 ? tr("Make node %1 %2").arg(anchors.front()).arg(name)
+                                             : tr("Make %1 nodes %2").arg(anchors.size()).arg(name);
+    const MacroGuard step(m_document.undoStack(), text);
+    if (!moved.empty())
+        m_document.undoStack().push(new MovePointsCommand(m_document, id, MovePointsCommand::Target::Points,
+                                                          std::move(moved), std::move(to), text));
+    m_document.undoStack().push(new SetAttributeCommand<std::vector<engine::NodeType>>(
+        m_document, id, attribute::nodes, &Document::setNodes, std::move(spec.nodes), text));
     return true;
 }
 

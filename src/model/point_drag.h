@@ -9,19 +9,31 @@
 #include "model/commands/move_points_command.h"
 
 #include <memory>
+#include <span>
 
 namespace curves::model {
 
 class PointDrag {
 public:
-    PointDrag(Document& document, std::unique_ptr<MovePointsCommand> command);
+    // A point the drag moves by the rule of a Bézier node rather than by the user: a handle
+    // carried with its dragged anchor, or the partner handle a smooth or symmetric node turns.
+    struct Follower {
+        enum class Rule { Carried, Partner };
+        Rule rule = Rule::Carried;
+        int lead = 0;      // the dragged point it follows: a position in the user's indices
+        int anchor = -1;   // Partner: the node's anchor (a point index; it does not move)
+        engine::NodeType type = engine::NodeType::Corner;
+    };
+    // The command's indices are the user's, then one per follower, in that order.
+    PointDrag(Document& document, std::unique_ptr<MovePointsCommand> command, std::vector<Follower> followers = {});
     ~PointDrag();
     PointDrag(const PointDrag&) = delete;
     PointDrag& operator=(const PointDrag&) = delete;
 
     [[nodiscard]] CurveId curve() const noexcept;
-    [[nodiscard]] const std::vector<int>& indices() const noexcept;
-    [[nodiscard]] const std::vector<engine::Vec3>& starts() const noexcept;
+    // The points the user drags (followers not included) and where they started.
+    [[nodiscard]] std::span<const int> indices() const noexcept;
+    [[nodiscard]] std::span<const engine::Vec3> starts() const noexcept;
 
     void moveTo(std::vector<engine::Vec3> to);  // one position per dragged point, in indices() order
     // True if an undo entry was pushed. The drag is over either way.
@@ -32,6 +44,8 @@ public:
 private:
     Document& m_document;
     std::unique_ptr<MovePointsCommand> m_command;
+    std::vector<Follower> m_followers;
+    std::size_t m_userCount = 0;
     bool m_moved = false;
 };
 

@@ -411,7 +411,7 @@ void CurveScene::dragTo(const QPointF& pos, Qt::KeyboardModifiers modifiers)
     const model::CurveData* c = live ? m_document.curve(live->curve()) : nullptr;
     if (!c)
         return;
-    const std::vector<engine::Vec3>& starts = live->starts();
+    const auto starts = live->starts();
     if (m_drag.handle.kind == HandleRef::Kind::Tangent) {
         const engine::Vec3& p = c->spec.points[std::size_t(m_drag.handle.index)];
         const QPointF knob = snapped(HandlesItem::tangentKnob(p, starts.front(), m_projection) + (pos - m_drag.pressPos), modifiers);

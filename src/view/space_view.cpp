@@ -439,7 +439,7 @@ void SpaceView::dragPointsTo(const QPointF& pos)
     const model::CurveData* c = m_drag ? m_document.curve(m_drag->curve()) : nullptr;
     if (!c)
         return;
-    const std::vector<Vec3>& starts = m_drag->starts();
+    const auto starts = m_drag->starts();
     Vec3 delta;
     if (engine::isGraphKind(c->spec.kind)) {
         // a graph y(x) stays in z = 0: the cursor's ray meets that plane

@@ -11,6 +11,7 @@
 #include "view/curve_view.h"
 #include "view/snap_mark_item.h"
 #include "engine/analysis.h"
+#include "engine/bezier_nodes.h"
 
 #include <QCheckBox>
 #include <QDialogButtonBox>
@@ -324,8 +325,82 @@ private slots:
         test::closeWindow(w);
     }
 
+    // Bézier node types from their shortcuts (Shift+C, Shift+S, Shift+Y) and the point's context
+    // menu; a drag of a smooth node's handle turns the other, of a symmetric one mirrors it, and a
+    // dragged anchor carries both; each one undo step.
+    void bezierNodeTypes()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto id = w->editor().addCurve(CurveKind::Bezier, {{0, 0, 0}, {15, 20, 0}, {40, 0, 0}, {50, 0, 0},
+                                                                 {50, 15, 0}, {85, -25, 0}, {100, 0, 0}});
+        w->selection().setCurrentCurve(id);
+        press(*w, "actionZoomToFit");
+        const auto at = [&](int i) { return w->document().curve(id)->spec.points[std::size_t(i)]; };
+        QWidget* viewport = w->canvas()->viewport();
+        QAction* smooth = test::action(*w, "actionNodeSmooth");
+        QVERIFY(!smooth->isEnabled());  // no node selected yet
+        const QPoint anchor = test::toViewport(*w, at(3));
+        test::send(viewport, QEvent::MouseButtonPress, anchor, Qt::LeftButton, Qt::LeftButton);
+        test::send(viewport, QEvent::MouseButtonRelease, anchor, Qt::LeftButton, Qt::NoButton);
+        QCOMPARE(w->selection().points(), std::vector<int>{3});
+        QVERIFY(smooth->isEnabled());
+        QVERIFY(test::action(*w, "actionNodeCorner")->isChecked());
+        const int steps = w->document().undoStack().count();
+        press(*w, "actionNodeSmooth");
+        QCOMPARE(w->document().undoStack().count(), steps + 1);
+        QCOMPARE(engine::nodeTypeAt(w->document().curve(id)->spec, 3), engine::NodeType::Smooth);
+        QVERIFY(smooth->isChecked());
+        const auto collinear = [&] {
+            const Vec3 in = at(2) - at(3), out = at(4) - at(3);
+            return std::abs(in.x() * out.y() - in.y() * out.x()) < 1e-9 * in.norm() * out.norm() && in.dot(out) < 0;
+        };
+        QVERIFY(collinear());
+        // the handle out of the node, dragged by the mouse: the one in turns and keeps its length
+        const double inLength = (at(2) - at(3)).norm();
+        test::drag(viewport, test::toViewport(*w, at(4)), test::toViewport(*w, {62, 12, 0}), 8);
+        QCOMPARE(w->document().undoStack().count(), steps + 2);
+        QVERIFY((at(4) - Vec3(62, 12, 0)).norm() < 2.0);
+        QVERIFY(collinear());
+        QVERIFY(std::abs((at(2) - at(3)).norm() - inLength) < 1e-9);
+        // symmetric: the handles even out, and a drag mirrors
+        press(*w, "actionNodeSymmetric");
+        QVERIFY(std::abs((at(2) - at(3)).norm() - (at(4) - at(3)).norm()) < 1e-9);
+        test::drag(viewport, test::toViewport(*w, at(2)), test::toViewport(*w, {40, -10, 0}), 8);
+        QVERIFY(((at(2) - at(3)) + (at(4) - at(3))).norm() < 1e-9);
+        // the anchor carries both handles
+        const Vec3 in = at(2) - at(3), out = at(4) - at(3);
+        test::drag(viewport, test::toViewport(*w, at(3)), test::toViewport(*w, {55, 10, 0}), 8);
+        QVERIFY((at(3) - Vec3(55, 10, 0)).norm() < 2.0);
+        QVERIFY((at(2) - at(3) - in).norm() < 1e-9 && (at(4) - at(3) - out).norm() < 1e-9);
+        // Corner from the point's context menu; then a handle drag leaves the other alone
+        QString seen;
+        QTimer::singleShot(50, [&seen] {
+            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+            if (!menu)
+                return;
+            for (QAction* a : menu->actions()) {
+                seen += a->text() + QLatin1Char('|');
+                if (a->menu() && a->menu()->objectName() == QStringLiteral("menuNodeType"))
+                    for (QAction* type : a->menu()->actions())
+                        if (type->objectName() == QStringLiteral("actionNodeCorner"))
+                            type->trigger();
+            }
+            menu->close();
+        });
+        const QPoint node = test::toViewport(*w, at(3));
+        QContextMenuEvent event(QContextMenuEvent::Mouse, node, viewport->mapToGlobal(node));
+        QApplication::sendEvent(viewport, &event);
+        QVERIFY2(seen.contains(QStringLiteral("Node Type")), qPrintable(seen));
+        QCOMPARE(engine::nodeTypeAt(w->document().curve(id)->spec, 3), engine::NodeType::Corner);
+        const Vec3 other = at(2);
+        test::drag(viewport, test::toViewport(*w, at(4)), test::toViewport(*w, {60, 25, 0}), 8);
+        QCOMPARE(at(2), other);
+        test::closeWindow(w);
+    }
+
     // A point dragged near another curve's end lands on it exactly, the mark saying "end" while
-    // it is held; with Alt held it does not snap; Snap to Objects (Shift+S) turns it off.
+    // it is held; with Alt held it does not snap; Snap to Objects (Shift+O) turns it off.
     void draggedPointsSnapToObjects()
     {
         auto w = test::shownWindow();

@@ -3,6 +3,7 @@
 // apply and unknown keys warn; the limits hold (size, coordinates, names, points); a save that
 // fails part-way keeps the old file; and every file of the bad corpus gives its exact message.
 
+#include "engine/bezier_nodes.h"
 #include "io/project_file.h"
 #include "io/project_writer.h"
 #include "support/bad_files.h"
@@ -53,6 +54,11 @@ model::Project randomProject(std::mt19937_64& rng, int dimension)
             for (int k = 0; k < n; ++k)
                 c.spec.tangents.push_back(model::canonical(dim == 2 ? Vec3(coordinate(), coordinate(), 0) : vec()));
         c.spec.closed = !engine::isGraphKind(c.spec.kind) && rng() % 2;
+        if (c.spec.kind == CurveKind::Bezier) {  // node types, in the document's spelling
+            for (int a = 0; a < engine::anchorCount(c.spec); ++a)
+                c.spec.nodes.push_back(engine::NodeType(rng() % 3));
+            engine::fitNodes(c.spec);
+        }
         c.spec.parameterization = engine::allParameterizations[rng() % 3];
         c.spec.tension = model::canonical(u(rng));
         if (c.spec.kind == CurveKind::Function) {

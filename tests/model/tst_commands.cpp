@@ -5,6 +5,7 @@
 
 #include "model/document.h"
 #include "model/editor.h"
+#include "engine/bezier_nodes.h"
 #include "support/model_support.h"
 
 #include <QSignalSpy>
@@ -144,6 +145,30 @@ private slots:
         QCOMPARE(int(doc.curve(bezier)->spec.points.size()), 4);
         QVERIFY(doc.solved(bezier));
         QVERIFY(!editor.deletePoints(bezier, {1}));  // a lone control cannot go
+    }
+
+    void nodeTypesAreOneStepAndFollowPointEdits()
+    {
+        using engine::NodeType;
+        const auto nodes = [&] { return doc.curve(bezier)->spec.nodes; };
+        checkUndoRedo(doc, [&] { editor.setNodeType(bezier, {3}, NodeType::Smooth); }, QStringLiteral("Make node 3 smooth"));
+        QCOMPARE(engine::detectedNodeType(doc.curve(bezier)->spec, 3), NodeType::Smooth);  // the handles lined up
+        // a handle stands for its node
+        checkUndoRedo(doc, [&] { editor.setNodeType(bezier, {4}, NodeType::Symmetric); }, QStringLiteral("Make node 3 symmetric"));
+        QCOMPARE(nodes(), (std::vector{NodeType::Corner, NodeType::Symmetric, NodeType::Corner}));
+        // a point inserted on the first piece is a smooth node; the symmetric one moves on by three
+        checkUndoRedo(doc, [&] { editor.insertPointOnCurve(bezier, 0, 0.5); }, QStringLiteral("Insert point on Curve 2"));
+        QCOMPARE(nodes(), (std::vector{NodeType::Corner, NodeType::Smooth, NodeType::Symmetric, NodeType::Corner}));
+        checkUndoRedo(doc, [&] { editor.deletePoints(bezier, {6}); }, QStringLiteral("Delete 3 points"));
+        QCOMPARE(nodes(), (std::vector{NodeType::Corner, NodeType::Smooth, NodeType::Corner}));
+        QVERIFY(!editor.setNodeType(natural, {2}, NodeType::Smooth));  // only Bézier curves have nodes
+        // deleting a closed curve's first anchor keeps the others' types
+        editor.setClosed(bezier, true);
+        editor.setNodeType(bezier, {6}, NodeType::Symmetric);
+        const std::vector<NodeType> closed = nodes();
+        QCOMPARE(closed.size(), std::size_t(3));
+        checkUndoRedo(doc, [&] { editor.deletePoints(bezier, {0}); }, QStringLiteral("Delete 3 points"));
+        QCOMPARE(nodes(), (std::vector{closed[1], closed[2]}));
     }
 
     void tangentsAndPropertiesAreUndoable()

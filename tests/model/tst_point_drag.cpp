@@ -57,6 +57,47 @@ private slots:
         QCOMPARE(point(2), Vec3(50, 50, 0));
     }
 
+    void aBezierNodeMovesItsHandlesAsItsTypeSays()
+    {
+        using engine::NodeType;
+        Project p;
+        p.curves.push_back(curves::test::makeCurve(
+            CurveKind::Bezier, {Vec3(0, 0, 0), Vec3(3, 4, 0), Vec3(8, 0, 0), Vec3(10, 0, 0), Vec3(12, 0, 0),
+                                Vec3(17, -5, 0), Vec3(20, 0, 0)}));
+        doc.reset(p);
+        id = doc.curveAt(0).id;
+        // an anchor carries both its handles
+        {
+            auto drag = editor.beginPointDrag(id, {3});
+            QCOMPARE(drag->indices().size(), std::size_t(1));  // the user's points only
+            drag->moveTo({Vec3(11, 2, 0)});
+            QCOMPARE(point(2), Vec3(9, 2, 0));
+            QCOMPARE(point(4), Vec3(13, 2, 0));
+            QVERIFY(drag->commit());
+            QCOMPARE(doc.undoStack().text(0), QStringLiteral("Move point 3"));
+            doc.undoStack().undo();
+            QCOMPARE(point(2), Vec3(8, 0, 0));
+            QCOMPARE(point(4), Vec3(12, 0, 0));
+        }
+        // a corner's other handle stays; a smooth node's turns, keeping its length; a symmetric one mirrors
+        const std::pair<NodeType, Vec3> expected[] = {{NodeType::Corner, Vec3(8, 0, 0)},
+                                                      {NodeType::Smooth, Vec3(10 - 2 * 0.6, -2 * 0.8, 0)},
+                                                      {NodeType::Symmetric, Vec3(7, -4, 0)}};
+        for (const auto& [type, partner] : expected) {
+            editor.setNodeType(id, {3}, type);
+            auto drag = editor.beginPointDrag(id, {4});
+            moveAlong(*drag, point(4), Vec3(13, 4, 0), 5);
+            QCOMPARE(point(4), Vec3(13, 4, 0));
+            QVERIFY2((point(2) - partner).norm() < 1e-12, qPrintable(QString::number(int(type))));
+            const int steps = doc.undoStack().index();
+            QVERIFY(drag->commit());
+            QCOMPARE(doc.undoStack().index(), steps + 1);  // both handles in one step
+            doc.undoStack().undo();
+            QCOMPARE(point(2), Vec3(8, 0, 0));
+            QCOMPARE(point(4), Vec3(12, 0, 0));
+        }
+    }
+
     void cancellingLeavesTheStackAsItWasRedoIncluded()
     {
         editor.setPointCoordinates(id, 1, Vec3(3, 3, 0));

@@ -1,6 +1,6 @@
 #pragma once
-// Sets one attribute of a curve that is not geometry: its name, style, visibility or lock.
-// One template for the four, since they differ only in the field they touch.
+// Sets one attribute of a curve that is not geometry: its name, style, visibility, lock or
+// Bézier node types. One template for them all, since they differ only in the field they touch.
 
 #include "model/document.h"
 
@@ -36,6 +36,7 @@ inline QString name(const CurveData& c) { return c.name; }
 inline CurveStyle style(const CurveData& c) { return c.style; }
 inline bool visible(const CurveData& c) { return c.visible; }
 inline bool locked(const CurveData& c) { return c.locked; }
+inline std::vector<engine::NodeType> nodes(const CurveData& c) { return c.spec.nodes; }
 }  // namespace attribute
 
 }  // namespace curves::model
