@@ -6,6 +6,7 @@ add_library(curves_view STATIC
     curve_scene_measure.cpp
     coordinate_input.cpp
     curve_view.cpp
+    handle_style.cpp
     handles_item.cpp
     joint_marks_item.cpp
     kind_ghosts_item.cpp

@@ -114,6 +114,8 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
                                                  CurveChange::Dimension | CurveChange::Visibility;
         if (id == m_handles->curve() && (changes & handleShapes))
             m_handles->refresh();
+        else if (id == m_handles->curve() && (changes & CurveChange::Nodes))
+            m_handles->update();  // the anchors' marks show their node types
         if (id == m_selection.currentCurve() && (changes & CurveChange::Visibility)) {
             m_marks->refresh();
             m_ghosts->refresh();

@@ -5,6 +5,9 @@
 #include "engine/curve_spec.h"
 
 #include <QColor>
+#include <QPointF>
+
+class QPainter;
 
 #include <cstddef>
 
@@ -20,5 +23,10 @@ inline const QColor hover(0, 150, 255);
 {
     return spec.kind == engine::CurveKind::Bezier && i % 3 != 0;
 }
+
+// The mark of a point on the curve at `centre`, `size` its half width, in the painter's pen and
+// brush: a square; for a Bézier anchor its node type, as vector editors mark them: a corner a
+// diamond, a smooth node a square, a symmetric one a square with a dot.
+void drawPointMark(QPainter& painter, const engine::CurveSpec& spec, std::size_t i, const QPointF& centre, double size);
 
 }  // namespace curves::view::handle_style

@@ -224,7 +224,7 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
         if (isBezierControl(spec, std::size_t(i)))
             painter->drawEllipse(q, size * 0.85, size * 0.85);
         else
-            painter->drawRect(QRectF(q.x() - size, q.y() - size, 2 * size, 2 * size));
+            handle_style::drawPointMark(*painter, spec, std::size_t(i), q, size);
         if (spec.kind == CurveKind::Hermite && std::size_t(i) < spec.tangents.size()) {
             const bool knobHovered = m_hovered && m_hovered->kind == HandleRef::Kind::Tangent && m_hovered->index == i;
             painter->setPen(pen(knobHovered ? hoverColor : controlColor, 1.2));

@@ -125,7 +125,7 @@ void SpaceView::paintPoints(QPainter& painter) const
         if (handle_style::isBezierControl(c->spec, i))
             painter.drawEllipse(*q, r * 0.85, r * 0.85);
         else
-            painter.drawRect(QRectF(q->x() - r, q->y() - r, 2 * r, 2 * r));
+            handle_style::drawPointMark(painter, c->spec, i, *q, r);
     }
 }
 
