@@ -103,8 +103,11 @@ void MainWindow::connectActions()
     connect(ui.actionDelete, &QAction::triggered, this, &MainWindow::deleteSelection);
     connect(ui.actionSelectAll, &QAction::triggered, m_selection.get(), &model::Selection::selectAllPoints);
     connect(ui.actionPreferences, &QAction::triggered, this, [this] {
-        if (PreferencesDialog(this).exec() == QDialog::Accepted)
+        if (PreferencesDialog(this).exec() == QDialog::Accepted) {
             m_autosaver->setIntervalSeconds(autosaveSecondsSetting());
+            const double step = gridStepSetting();
+            m_area->forEachCanvas([step](view::CurveView& canvas) { canvas.setFixedGridStep(step); });
+        }
     });
     connect(ui.actionRevert, &QAction::triggered, this, &MainWindow::revertToSaved);
     connect(ui.actionRecover, &QAction::triggered, this, [this] { offerRecovery(true); });

@@ -3,6 +3,8 @@
 
 #include "app/main_window.h"
 
+#include "app/preferences_dialog.h"
+
 #include "app/panels/curvature_panel.h"
 
 #include "ui_main_window.h"
@@ -46,6 +48,7 @@ void MainWindow::applyViewSettings(view::CurveScene& scene, view::CurveView& can
     const Ui::MainWindow& ui = *m_ui;
     canvas.setUnits(m_document.project().units);
     canvas.setShowGrid(ui.actionGrid->isChecked());
+    canvas.setFixedGridStep(gridStepSetting());
     scene.setSnapToGrid(ui.actionSnapToGrid->isChecked());
     scene.setSnapToObjects(ui.actionSnapToObjects->isChecked());
     scene.setShowControlPolygon(ui.actionControlPolygon->isChecked());

@@ -5,7 +5,15 @@
 
 #include <QSettings>
 
+#include <cmath>
+
 namespace curves::app {
+
+double gridStepSetting()
+{
+    const double step = QSettings().value(QStringLiteral("view/gridStep"), 0.0).toDouble();
+    return std::isfinite(step) && step > 0.0 ? step : 0.0;
+}
 
 PreferencesDialog::PreferencesDialog(QWidget* parent) : QDialog(parent), m_ui(std::make_unique<Ui::PreferencesDialog>())
 {
@@ -18,6 +26,7 @@ PreferencesDialog::PreferencesDialog(QWidget* parent) : QDialog(parent), m_ui(st
     m_ui->units->setCurrentIndex(std::max(0, m_ui->units->findData(settings.value(QStringLiteral("new/units"), QStringLiteral("mm")))));
     m_ui->autosaveSeconds->setValue(autosaveSecondsSetting());
     m_ui->backup->setChecked(backupOnSaveSetting());
+    m_ui->gridStep->setValue(gridStepSetting());
     connect(m_ui->buttons, &QDialogButtonBox::accepted, this, &PreferencesDialog::accept);
     connect(m_ui->buttons, &QDialogButtonBox::rejected, this, &PreferencesDialog::reject);
 }
@@ -30,6 +39,7 @@ void PreferencesDialog::accept()
     settings.setValue(QStringLiteral("new/units"), m_ui->units->currentData());
     settings.setValue(QStringLiteral("files/autosaveSeconds"), m_ui->autosaveSeconds->value());
     settings.setValue(QStringLiteral("files/backup"), m_ui->backup->isChecked());
+    settings.setValue(QStringLiteral("view/gridStep"), m_ui->gridStep->value());
     QDialog::accept();
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Edit > Preferences (its form is ui/preferences_dialog.ui), kept in QSettings: the units of new
 // drawings ("new/units": mm, in or px), the autosave interval ("files/autosaveSeconds", 0: off)
-// and whether a save keeps a .bak of the previous version ("files/backup").
+// whether a save keeps a .bak of the previous version ("files/backup") and the grid step
+// ("view/gridStep", in the drawing's units; 0: automatic).
 
 #include <QDialog>
 
@@ -12,6 +13,8 @@ class PreferencesDialog;
 }
 
 namespace curves::app {
+
+[[nodiscard]] double gridStepSetting();  // 0: the grid adapts to the zoom
 
 class PreferencesDialog final : public QDialog {
     Q_OBJECT

@@ -92,9 +92,25 @@ double CurveView::actualSizeZoom() const
     return logicalDpiX() / 25.4 * model::millimetresPerUnit(m_units);
 }
 
+void CurveView::setFixedGridStep(double step)
+{
+    m_fixedGridStep = std::isfinite(step) && step > 0.0 ? step : 0.0;
+    m_scene->setGridStep(gridStep());
+    resetCachedContent();
+    viewport()->update();
+}
+
 double CurveView::gridStep() const
 {
-    return niceStep(minorPixels / zoom());
+    return m_fixedGridStep > 0.0 ? m_fixedGridStep : niceStep(minorPixels / zoom());
+}
+
+double CurveView::drawnGridStep() const
+{
+    double step = gridStep();
+    while (step * zoom() < minorPixels / 2.0)  // a fixed step too fine to see: every tenth line
+        step *= 10.0;
+    return step;
 }
 
 void CurveView::updateSceneRect()
@@ -339,7 +355,7 @@ void CurveView::drawBackground(QPainter* painter, const QRectF& rect)
     painter->fillRect(rect, Qt::white);
     if (!m_showGrid)
         return;
-    const double minor = gridStep();
+    const double minor = drawnGridStep();
     const double major = minor * 10.0;  // as the labels (drawForeground)
     auto lines = [&](double step, const QColor& color) {
         QPen pen(color, 1.0);
@@ -387,7 +403,7 @@ void CurveView::drawForeground(QPainter* painter, const QRectF& rect)
         return;
     // labels of the major lines, drawn in screen space so they keep their size; a label whose
     // line lies just outside `rect` may still reach into it, so the range is widened by a label
-    const double major = gridStep() * 10.0;
+    const double major = drawnGridStep() * 10.0;
     painter->save();
     painter->resetTransform();
     const QFont font = labelFont();

@@ -23,6 +23,11 @@ public:
 
     void setUnits(model::Units units);
     void setShowGrid(bool show);
+    // A grid step in document units that snapping and the arrow keys use at every zoom (drawn
+    // coarser by tens where it would crowd the screen), or 0: a step that adapts to the zoom.
+    void setFixedGridStep(double step);
+    [[nodiscard]] double fixedGridStep() const noexcept { return m_fixedGridStep; }
+    [[nodiscard]] double gridStep() const;  // the snapping step in document units
     // One of several views side by side, the one the zoom commands act on: a coloured frame.
     void setActivePane(bool active);
 
@@ -68,12 +73,13 @@ private:
     void applyZoom(double pixelsPerUnit, const QPointF& keepScenePoint, const QPoint& atViewport);
     void zoomChangedInternally();
     void updateSceneRect();
-    [[nodiscard]] double gridStep() const;  // the minor step in document units
+    [[nodiscard]] double drawnGridStep() const;  // the minor lines': the grid step, or tens of it
     [[nodiscard]] QFont labelFont() const;
 
     CurveScene* m_scene;
     model::Units m_units = model::Units::Millimetres;
     bool m_showGrid = true;
+    double m_fixedGridStep = 0.0;
     bool m_spaceHeld = false;
     bool m_panning = false;
     bool m_autoFit = false;

@@ -399,6 +399,49 @@ private slots:
         test::closeWindow(w);
     }
 
+    // Edit ▸ Preferences ▸ Grid step: a fixed step that snapping and the arrow keys use at every
+    // zoom; Automatic again adapts it to the zoom.
+    void aFixedGridStepFromPreferences()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto setStep = [&w](double step) {
+            test::whenModal([](QWidget* d) { return d->objectName() == QStringLiteral("preferencesDialog"); },
+                            [step](QWidget* d) {
+                                d->findChild<QDoubleSpinBox*>(QStringLiteral("gridStep"))->setValue(step);
+                                d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+                            });
+            test::action(*w, "actionPreferences")->trigger();
+        };
+        const auto id = w->editor().addCurve(CurveKind::Natural, {{0, 0, 0}, {10, 8, 0}, {20, -3, 0}});
+        w->selection().setCurrentCurve(id);
+        setStep(2.5);
+        QCOMPARE(w->canvas()->gridStep(), 2.5);
+        QCOMPARE(w->scene()->gridStep(), 2.5);
+        for (int k = 0; k < 6; ++k)  // and at any zoom
+            press(*w, "actionZoomOut");
+        QCOMPARE(w->scene()->gridStep(), 2.5);
+        press(*w, "actionZoomToFit");
+        w->selection().selectPoints({1});
+        w->canvas()->setFocus();
+        QTest::keyClick(w->canvas()->viewport(), Qt::Key_Right);
+        QCOMPARE(w->document().curve(id)->spec.points[1], Vec3(12.5, 8, 0));
+        // a drag with Snap to Grid lands on the step (the object snap suspended: Alt would stop both)
+        QAction* objects = test::action(*w, "actionSnapToObjects");
+        if (objects->isChecked())
+            objects->trigger();
+        QAction* grid = test::action(*w, "actionSnapToGrid");
+        if (!grid->isChecked())
+            grid->trigger();
+        test::drag(w->canvas()->viewport(), test::toViewport(*w, {12.5, 8, 0}), test::toViewport(*w, {16.4, 3.1, 0}), 6);
+        QCOMPARE(w->document().curve(id)->spec.points[1], Vec3(17.5, 2.5, 0));
+        setStep(0.0);  // Automatic
+        QCOMPARE(w->canvas()->fixedGridStep(), 0.0);
+        QVERIFY(w->canvas()->gridStep() != 2.5);
+        objects->trigger();
+        test::closeWindow(w);
+    }
+
     // A point dragged near another curve's end lands on it exactly, the mark saying "end" while
     // it is held; with Alt held it does not snap; Snap to Objects (Shift+O) turns it off.
     void draggedPointsSnapToObjects()
