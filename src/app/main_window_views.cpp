@@ -57,6 +57,7 @@ void MainWindow::applyViewSettings(view::CurveScene& scene, view::CurveView& can
     scene.setCompareKinds(ui.actionCompareKinds->isChecked());
     scene.setTool(ui.actionAddTool->isChecked()       ? view::CurveScene::Tool::Add
                   : ui.actionMeasureTool->isChecked() ? view::CurveScene::Tool::Measure
+                  : ui.actionTransformTool->isChecked() ? view::CurveScene::Tool::Transform
                                                       : view::CurveScene::Tool::Select);
     scene.setUnitName(model::unitsName(m_document.project().units));
     scene.setTrackCurrentCurve(m_ui->actionCurvatureGraph->isChecked());
@@ -111,6 +112,7 @@ void MainWindow::connectCanvas(view::CurveScene* scene, view::CurveView* canvas)
             updateZoomLabel();
     });
     connect(scene, &view::CurveScene::contextMenuWanted, this, &MainWindow::showContextMenu);
+    connect(scene, &view::CurveScene::transformRequested, this, &MainWindow::applyTransform);
     connect(scene, &view::CurveScene::message, this, [this](const QString& text) { statusBar()->showMessage(text, 5000); });
 }
 
@@ -195,6 +197,7 @@ void MainWindow::connectViewActions()
     tools->addAction(ui.actionSelectTool);
     tools->addAction(ui.actionAddTool);
     tools->addAction(ui.actionMeasureTool);
+    tools->addAction(ui.actionTransformTool);
     ui.actionSelectTool->setChecked(true);
     auto tool = [this](view::CurveScene::Tool t) {
         return [this, t] {
@@ -206,6 +209,7 @@ void MainWindow::connectViewActions()
     connect(ui.actionSelectTool, &QAction::triggered, this, tool(view::CurveScene::Tool::Select));
     connect(ui.actionAddTool, &QAction::triggered, this, tool(view::CurveScene::Tool::Add));
     connect(ui.actionMeasureTool, &QAction::triggered, this, tool(view::CurveScene::Tool::Measure));
+    connect(ui.actionTransformTool, &QAction::triggered, this, tool(view::CurveScene::Tool::Transform));
 }
 
 }  // namespace curves::app

@@ -4,6 +4,7 @@ add_library(curves_view STATIC
     curve_path_item.cpp
     curve_scene.cpp
     curve_scene_measure.cpp
+    curve_scene_transform.cpp
     coordinate_input.cpp
     curve_view.cpp
     handle_style.cpp
@@ -13,6 +14,8 @@ add_library(curves_view STATIC
     measure_item.cpp
     object_snap.cpp
     snap_mark_item.cpp
+    transform_frame_item.cpp
+    transform_gesture.cpp
     space_camera.cpp
     space_view.cpp
     space_view_paint.cpp

@@ -8,6 +8,7 @@
 #include "view/kind_ghosts_item.h"
 #include "view/measure_item.h"
 #include "view/snap_mark_item.h"
+#include "view/transform_frame_item.h"
 #include "view/scene_coordinates.h"
 
 #include <QGraphicsRectItem>
@@ -53,6 +54,8 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
     QGraphicsScene::addItem(m_cursorMarker);
     m_snapMark = new SnapMarkItem;
     QGraphicsScene::addItem(m_snapMark);
+    m_transformFrame = new TransformFrameItem;
+    QGraphicsScene::addItem(m_transformFrame);
     using model::Document;
     // a drag ends before its curve or document goes (so it can still put its points back)
     connect(&document, &Document::modelAboutToBeReset, this, &CurveScene::cancelGesture);
@@ -124,6 +127,7 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
     connect(&selection, &model::Selection::currentCurveChanged, this, &CurveScene::onCurrentCurveChanged);
     connect(&selection, &model::Selection::curvesSelectionChanged, this, &CurveScene::highlightSelectedCurves);
     connect(&selection, &model::Selection::pointsSelectionChanged, this, [this] { m_handles->update(); });
+    connectTransformTool();
     rebuildItems();
 }
 
@@ -219,6 +223,7 @@ void CurveScene::setTool(Tool tool)
     clearMeasure();
     m_snapMark->setVisible(false);
     m_tool = tool;
+    refreshTransformFrame();
 }
 
 void CurveScene::setPixelSize(double sceneUnitsPerPixel)
@@ -228,6 +233,7 @@ void CurveScene::setPixelSize(double sceneUnitsPerPixel)
     m_marks->setPixelSize(sceneUnitsPerPixel);
     m_ghosts->setPixelSize(sceneUnitsPerPixel);
     m_measure->setPixelSize(sceneUnitsPerPixel);
+    m_transformFrame->setPixelSize(sceneUnitsPerPixel);
     for (auto& [id, item] : m_items)
         item->setPixelSize(sceneUnitsPerPixel);
 }
@@ -484,6 +490,7 @@ void CurveScene::cancelGesture()
 {
     if (m_drag.active)
         endDrag(false);
+    cancelTransform();
 }
 
 void CurveScene::addPointAt(const QPointF& pos, Qt::KeyboardModifiers modifiers)
@@ -546,6 +553,10 @@ void CurveScene::mousePressEvent(QGraphicsSceneMouseEvent* event)
         event->accept();
         return;
     }
+    if (m_tool == Tool::Transform && transformPress(pos, event->modifiers())) {
+        event->accept();
+        return;
+    }
     if (auto handle = handleAt(pos)) {
         beginHandleDrag(*handle, pos, event->modifiers());
         event->accept();
@@ -583,7 +594,12 @@ void CurveScene::mouseMoveEvent(QGraphicsSceneMouseEvent* event)
 {
     const QPointF pos = event->scenePos();
     emit cursorMoved(QPointF(pos.x(), -pos.y()));
-    if (m_drag.active && m_drag.band) {
+    if (m_transform.active || m_tool == Tool::Transform) {
+        transformMove(pos, event->modifiers());
+    }
+    if (m_transform.active) {
+        // the frame's gesture has the mouse
+    } else if (m_drag.active && m_drag.band) {
         m_drag.bandItem->setRect(QRectF(m_drag.pressPos, pos).normalized());
     } else if (m_drag.active && (event->buttons() & Qt::LeftButton)) {
         dragTo(pos, event->modifiers());
@@ -603,6 +619,11 @@ void CurveScene::mouseMoveEvent(QGraphicsSceneMouseEvent* event)
 
 void CurveScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* event)
 {
+    if (event->button() == Qt::LeftButton && m_transform.active) {
+        transformRelease(event->scenePos(), event->modifiers());
+        event->accept();
+        return;
+    }
     if (event->button() == Qt::LeftButton && m_drag.active) {
         if (m_drag.band)
             finishBand(event->scenePos());
@@ -658,6 +679,10 @@ void CurveScene::nudgeSelection(double dx, double dy)
 
 void CurveScene::keyPressEvent(QKeyEvent* event)
 {
+    if (m_transform.active && transformKey(event)) {
+        event->accept();
+        return;
+    }
     if (m_drag.active && event->key() != Qt::Key_Escape) {
         event->accept();  // while a drag goes on, no key edits its curve under it
         return;

@@ -8,8 +8,10 @@
 #include "model/document.h"
 #include "model/editor.h"
 #include "model/selection.h"
+#include "engine/affine_map.h"
 #include "view/handles_item.h"
 #include "view/object_snap.h"
+#include "view/transform_gesture.h"
 
 #include <QGraphicsScene>
 
@@ -31,13 +33,15 @@ class JointMarksItem;
 class KindGhostsItem;
 class MeasureItem;
 class SnapMarkItem;
+class TransformFrameItem;
 
 class CurveScene final : public QGraphicsScene {
     Q_OBJECT
     Q_DISABLE_COPY_MOVE(CurveScene)
 
 public:
-    enum class Tool { Select, Add, Measure };
+    // Transform: a frame around the selection whose grips scale and rotate it (curve_scene_transform.cpp)
+    enum class Tool { Select, Add, Measure, Transform };
 
     CurveScene(const model::Document& document, model::Editor& editor, model::Selection& selection,
                QObject* parent = nullptr);
@@ -96,6 +100,7 @@ public:
     };
     [[nodiscard]] const std::optional<Measurement>& lastMeasurement() const noexcept { return m_lastMeasurement; }
     [[nodiscard]] const MeasureItem& measureItem() const noexcept { return *m_measure; }
+    [[nodiscard]] const TransformFrameItem& transformFrameItem() const noexcept { return *m_transformFrame; }
     void setUnitName(const QString& unit) { m_unit = unit; }
 
     // The Curvature panel's link: a marker at a place the panel names, and while tracking, the
@@ -122,6 +127,8 @@ signals:
     void combScaleChanged(double scale, bool automatic);
     void currentCurveHovered(int segment, double t);
     void contextMenuWanted(const QPoint& screenPos, curves::model::CurveId curve, int pointIndex, int segment, double t);
+    // The Transform tool's result, for the window to apply to the selection as its dialog does.
+    void transformRequested(const curves::engine::AffineMap& map, const QString& description);
 
 protected:
     void mousePressEvent(QGraphicsSceneMouseEvent* event) override;
@@ -175,6 +182,31 @@ private:
     void measurePress(const QPointF& pos, Qt::KeyboardModifiers modifiers);
     void measureMove(const QPointF& pos, Qt::KeyboardModifiers modifiers);
     void clearMeasure();
+    // the Transform tool (curve_scene_transform.cpp)
+    struct TransformGesture {
+        bool active = false;
+        bool sticky = false;  // pressed and let go without moving: it follows the cursor until a click
+        Grip grip = Grip::None;
+        QPointF pressPos;
+        QRectF frame;
+        double depth = 0.0;  // the frame's centre's depth coordinate
+        QString typed;       // a value typed during the gesture
+    };
+    struct TransformTarget {
+        std::vector<model::CurveId> curves;  // whole curves, or
+        model::CurveId pointsOf;             // the curve whose `points` move
+        std::vector<int> points;
+    };
+    [[nodiscard]] TransformTarget transformTarget() const;  // as the window's Transform commands pick it
+    void connectTransformTool();
+    void refreshTransformFrame();
+    bool transformPress(const QPointF& pos, Qt::KeyboardModifiers modifiers);
+    void transformMove(const QPointF& pos, Qt::KeyboardModifiers modifiers);
+    void transformRelease(const QPointF& pos, Qt::KeyboardModifiers modifiers);
+    bool transformKey(QKeyEvent* event);
+    void previewTransform(const std::optional<GestureAmount>& amount, const QPointF& at);
+    void finishTransform(const std::optional<GestureAmount>& amount);
+    void cancelTransform();
 
     Projection m_projection;  // before the items, which keep a pointer to it
     const model::Document& m_document;
@@ -187,6 +219,8 @@ private:
     MeasureItem* m_measure = nullptr;
     std::optional<MeasurePick> m_measureStart;  // the first place, while the second is sought
     std::optional<Measurement> m_lastMeasurement;
+    TransformFrameItem* m_transformFrame = nullptr;
+    TransformGesture m_transform;
     QString m_unit;
     QGraphicsEllipseItem* m_cursorMarker = nullptr;
     bool m_track = false;

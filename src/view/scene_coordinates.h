@@ -53,6 +53,7 @@ struct Projection {
 inline constexpr Projection topView{};
 inline const QColor activePaneColor(60, 130, 220);  // the frame of the active one of Four Views
 
-enum ItemType { CurvePathItemType = 65536 + 1, HandlesItemType, JointMarksItemType, KindGhostsItemType, MeasureItemType, SnapMarkItemType };
+enum ItemType { CurvePathItemType = 65536 + 1, HandlesItemType, JointMarksItemType, KindGhostsItemType, MeasureItemType, SnapMarkItemType,
+               TransformFrameItemType };
 
 }  // namespace curves::view

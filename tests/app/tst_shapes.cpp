@@ -10,6 +10,7 @@
 #include "view/curve_scene.h"
 #include "view/curve_view.h"
 #include "view/snap_mark_item.h"
+#include "view/transform_frame_item.h"
 #include "engine/analysis.h"
 #include "engine/bezier_nodes.h"
 
@@ -396,6 +397,67 @@ private slots:
         const Vec3 other = at(2);
         test::drag(viewport, test::toViewport(*w, at(4)), test::toViewport(*w, {60, 25, 0}), 8);
         QCOMPARE(at(2), other);
+        test::closeWindow(w);
+    }
+
+    // The Transform tool (T): the knob dragged with Ctrl turns the curve by exactly 90° about the
+    // frame's centre; a corner clicked, then "2" typed and Enter, scales it by 2 about the
+    // opposite corner; Esc during a stretch leaves everything as it was; each one undo step.
+    void transformToolOnTheCanvas()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto id = w->editor().addCurve(CurveKind::Natural, {{0, 0, 0}, {10, 8, 0}, {20, -3, 0}, {30, 5, 0}});
+        w->selection().setCurrentCurve(id);
+        press(*w, "actionZoomToFit");
+        press(*w, "actionTransformTool");
+        QCOMPARE(w->scene()->tool(), view::CurveScene::Tool::Transform);
+        const auto& frameItem = w->scene()->transformFrameItem();
+        QVERIFY(frameItem.frame());
+        QWidget* viewport = w->canvas()->viewport();
+        const auto gripAt = [&](view::Grip grip) {
+            return w->canvas()->mapFromScene(view::gripPosition(*frameItem.frame(), grip, 1.0 / w->canvas()->transform().m11()));
+        };
+        const engine::Box box = engine::boundingBox(*w->document().solved(id));
+        const Vec3 centre = 0.5 * (box.min + box.max);
+        const engine::CurveSpec before = w->document().curve(id)->spec;
+        const int steps = w->document().undoStack().count();
+        // the knob, straight above the centre, dragged to its left: a quarter turn, Ctrl snapping it
+        const QPoint knob = gripAt(view::Grip::Rotate), middle = w->canvas()->mapFromScene(frameItem.frame()->center());
+        const QPoint left = middle + QPoint(-(middle.y() - knob.y()), 0);
+        test::send(viewport, QEvent::MouseButtonPress, knob, Qt::LeftButton, Qt::LeftButton, Qt::ControlModifier);
+        for (int k = 1; k <= 8; ++k) {
+            const double a = (std::numbers::pi / 2) * k / 8;  // along the arc
+            const QPoint at = middle + QPoint(int(std::lround(-std::sin(a) * (middle.y() - knob.y()))),
+                                              int(std::lround(-std::cos(a) * (middle.y() - knob.y()))));
+            test::send(viewport, QEvent::MouseMove, at, Qt::NoButton, Qt::LeftButton, Qt::ControlModifier);
+        }
+        QVERIFY(frameItem.label().startsWith(QStringLiteral("Rotate by 90°")));
+        test::send(viewport, QEvent::MouseButtonRelease, left, Qt::LeftButton, Qt::NoButton, Qt::ControlModifier);
+        QCOMPARE(w->document().undoStack().count(), steps + 1);
+        const engine::AffineMap turn = engine::rotation(std::numbers::pi / 2, centre);
+        for (std::size_t i = 0; i < before.points.size(); ++i)
+            QVERIFY((w->document().curve(id)->spec.points[i] - turn(before.points[i])).norm() < 1e-9);
+        w->document().undoStack().undo();
+        // a corner clicked, a factor typed
+        const QPoint corner = gripAt(view::Grip::TopRight);
+        test::send(viewport, QEvent::MouseButtonPress, corner, Qt::LeftButton, Qt::LeftButton);
+        test::send(viewport, QEvent::MouseButtonRelease, corner, Qt::LeftButton, Qt::NoButton);
+        QTest::keyClicks(viewport, QStringLiteral("2"));
+        QVERIFY(frameItem.label().startsWith(QStringLiteral("Scale by 2")));
+        QTest::keyClick(viewport, Qt::Key_Return);
+        QCOMPARE(w->document().undoStack().count(), steps + 1);
+        const engine::AffineMap twice = engine::scaling({2, 2, 2}, Vec3(box.min.x(), box.min.y(), 0));
+        for (std::size_t i = 0; i < before.points.size(); ++i)
+            QVERIFY((w->document().curve(id)->spec.points[i] - twice(before.points[i])).norm() < 1e-9);
+        w->document().undoStack().undo();
+        // a stretch cancelled
+        test::drag(viewport, gripAt(view::Grip::Right), gripAt(view::Grip::Right) + QPoint(60, 0), 6, false);
+        QVERIFY(frameItem.label().startsWith(QStringLiteral("Scale by")));
+        QTest::keyClick(viewport, Qt::Key_Escape);
+        test::send(viewport, QEvent::MouseButtonRelease, gripAt(view::Grip::Right) + QPoint(60, 0), Qt::LeftButton, Qt::NoButton);
+        QCOMPARE(w->document().curve(id)->spec, before);
+        QCOMPARE(w->document().undoStack().index(), steps);
         test::closeWindow(w);
     }
 
