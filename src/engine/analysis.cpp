@@ -82,7 +82,10 @@ CurvatureExtremes curvatureExtremes(const PiecewiseCurve& curve, int segment, in
         const double t = double(j) / double(count - 1);
         kappa[j] = std::abs(curvature(curve, segment, t));
         tau[j] = std::abs(torsion(curve, segment, t));
-        e.maxCurvature = std::max(e.maxCurvature, kappa[j]);
+        if (kappa[j] > e.maxCurvature) {
+            e.maxCurvature = kappa[j];
+            e.maxCurvatureAt = t;
+        }
     }
     // torsion grows without bound where the curve straightens (P' x P'' -> 0): it counts only
     // where the segment bends, at least torsionCurvatureFloor of its largest curvature
@@ -90,6 +93,35 @@ CurvatureExtremes curvatureExtremes(const PiecewiseCurve& curve, int segment, in
         if (kappa[j] >= torsionCurvatureFloor * e.maxCurvature)
             e.maxTorsion = std::max(e.maxTorsion, tau[j]);
     return e;
+}
+
+double curvaturePeak(const PiecewiseCurve& curve, int segment, double lo, double hi, int sign)
+{
+    const auto f = [&](double t) {
+        const double k = curvature(curve, segment, t);
+        return sign == 0 ? std::abs(k) : sign * k;
+    };
+    lo = std::clamp(lo, 0.0, 1.0);
+    hi = std::clamp(hi, lo, 1.0);
+    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    double a = lo, b = hi, c = b - g * (b - a), d = a + g * (b - a);
+    double fc = f(c), fd = f(d);
+    for (int i = 0; i < 64 && b - a > 1e-12; ++i) {
+        if (fc > fd) {
+            b = d, d = c, fd = fc;
+            c = b - g * (b - a), fc = f(c);
+        } else {
+            a = c, c = d, fc = fd;
+            d = a + g * (b - a), fd = f(d);
+        }
+    }
+    double best = 0.5 * (a + b), value = f(best);
+    for (double t : {lo, hi})  // a peak at a joint, where the bracket ends (exactly there, on a tie)
+        if (const double v = f(t); v >= value) {
+            best = t;
+            value = v;
+        }
+    return best;
 }
 
 CurvatureExtremes curvatureExtremes(const PiecewiseCurve& curve, int samplesPerSegment)

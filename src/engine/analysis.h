@@ -37,9 +37,14 @@ inline constexpr double torsionCurvatureFloor = 0.25;
 struct CurvatureExtremes {
     double maxCurvature = 0.0;  // of |kappa|
     double maxTorsion = 0.0;    // of |tau|
+    double maxCurvatureAt = 0.0;  // one segment's: the sample's t where |kappa| is largest
 };
 [[nodiscard]] CurvatureExtremes curvatureExtremes(const PiecewiseCurve& curve, int samplesPerSegment = 33);
 [[nodiscard]] CurvatureExtremes curvatureExtremes(const PiecewiseCurve& curve, int segment, int samples);
+// Where in [lo, hi] of `segment` the curvature peaks: |kappa| for sign 0, kappa for +1, -kappa
+// for -1 (the least signed curvature). Golden-section search from a bracket around a sampled
+// extreme (where the function is unimodal), to 1e-12 in t, the bracket's ends compared too.
+[[nodiscard]] double curvaturePeak(const PiecewiseCurve& curve, int segment, double lo, double hi, int sign = 0);
 
 // Arc length of one segment and of the whole curve: adaptive 8-point Gauss-Legendre on |P'(t)|,
 // to 1e-12 relative per segment (so the total is within 1e-9 relative; see tests).

@@ -3,6 +3,8 @@
 #include "engine/analysis.h"
 
 #include <algorithm>
+#include <cmath>
+#include <tuple>
 
 namespace curves::engine {
 
@@ -36,6 +38,25 @@ CurvatureProfile curvatureProfile(const PiecewiseCurve& curve, int maxSamples)
     const auto byKappa = [](const ProfileSample& a, const ProfileSample& b) { return a.kappa < b.kappa; };
     p.minimum = int(std::min_element(p.samples.begin(), p.samples.end(), byKappa) - p.samples.begin());
     p.maximum = int(std::max_element(p.samples.begin(), p.samples.end(), byKappa) - p.samples.begin());
+    // the extremes found exactly between their neighbours (a sample misses a peak by up to a few
+    // per cent), so the read-out agrees with Properties' largest curvature: each a sample of its
+    // own beside the one that found it, so the even samples and the joints stay as they are
+    const double spacing = 1.0 / perSegment;
+    for (const auto& [index, other, sign] : {std::tuple(&p.minimum, &p.maximum, -1), std::tuple(&p.maximum, &p.minimum, 1)}) {
+        const ProfileSample found = p.samples[std::size_t(*index)];
+        const double t = curvaturePeak(curve, found.segment, found.t - spacing, found.t + spacing, sign);
+        const double kappa = curvature(curve, found.segment, t);
+        if (!(sign * (kappa - found.kappa) > 1e-12 * std::abs(found.kappa)))
+            continue;  // the sample was the extreme, to rounding
+        const double moved = arcLength(curve, found.segment, found.t, found.segment, t);
+        const ProfileSample peak{found.segment, t, found.s + (t < found.t ? -moved : moved), kappa,
+                                 p.spatial ? torsion(curve, found.segment, t) : 0.0};
+        const int at = t < found.t ? *index : *index + 1;
+        p.samples.insert(p.samples.begin() + at, peak);
+        if (*other >= at)
+            ++*other;  // it moved on with the samples after the new one
+        *index = at;
+    }
     return p;
 }
 

@@ -12,7 +12,7 @@ void CurveMeasures::measure(const PiecewiseCurve& curve)
     m_segmentExtremes.assign(n, CurvatureExtremes{});
     for (int s = 0; s < curve.segmentCount(); ++s)
         measureSegment(curve, s);
-    total();
+    total(curve);
 }
 
 void CurveMeasures::update(const PiecewiseCurve& curve, SegmentRange changed)
@@ -24,7 +24,7 @@ void CurveMeasures::update(const PiecewiseCurve& curve, SegmentRange changed)
     }
     for (int k = 0; k < changed.count; ++k)
         measureSegment(curve, (changed.first + k) % n);
-    total();
+    total(curve);
 }
 
 void CurveMeasures::clear()
@@ -45,7 +45,7 @@ void CurveMeasures::measureSegment(const PiecewiseCurve& curve, int segment)
     m_segmentExtremes[s] = curvatureExtremes(curve, segment, extremeSamples);
 }
 
-void CurveMeasures::total()
+void CurveMeasures::total(const PiecewiseCurve& curve)
 {
     m_length = 0.0;
     for (double l : m_lengths)
@@ -57,6 +57,27 @@ void CurveMeasures::total()
     for (const CurvatureExtremes& e : m_segmentExtremes) {
         m_extremes.maxCurvature = std::max(m_extremes.maxCurvature, e.maxCurvature);
         m_extremes.maxTorsion = std::max(m_extremes.maxTorsion, e.maxTorsion);
+    }
+    // the samples miss a sharp peak between them, by more than 10 % where a curve nearly cusps:
+    // the few segments whose samples come nearest the greatest are scanned densely and their
+    // peak found exactly (an edit of a long curve stays O(n))
+    std::vector<std::size_t> near;
+    for (std::size_t s = 0; s < m_segmentExtremes.size(); ++s)
+        if (m_segmentExtremes[s].maxCurvature > 0.0)
+            near.push_back(s);
+    const auto larger = [this](std::size_t a, std::size_t b) {
+        return m_segmentExtremes[a].maxCurvature > m_segmentExtremes[b].maxCurvature;
+    };
+    if (near.size() > refinedSegments) {
+        std::nth_element(near.begin(), near.begin() + refinedSegments, near.end(), larger);
+        near.resize(refinedSegments);
+    }
+    const double spacing = 1.0 / (maxExtremeSamples - 1);
+    for (std::size_t s : near) {
+        const int segment = static_cast<int>(s);
+        const double at = curvatureExtremes(curve, segment, maxExtremeSamples).maxCurvatureAt;
+        const double t = curvaturePeak(curve, segment, at - spacing, at + spacing);
+        m_extremes.maxCurvature = std::max(m_extremes.maxCurvature, std::abs(curvature(curve, segment, t)));
     }
 }
 

@@ -21,13 +21,17 @@ public:
     [[nodiscard]] int segmentCount() const noexcept { return static_cast<int>(m_lengths.size()); }
     [[nodiscard]] double length() const noexcept { return m_length; }
     [[nodiscard]] const Box& box() const noexcept { return m_box; }
-    // curvatureExtremes() of the whole curve, at extremeSamples parameters a segment
+    // curvatureExtremes() of the whole curve, at extremeSamples parameters a segment, the largest
+    // curvature then refined in the refinedSegments segments whose samples show the most: sampled
+    // densely (maxExtremeSamples) and its peak found by curvaturePeak(), so it is the true maximum
+    // to rounding, as the Curvature panel's, unless a far narrower peak hides elsewhere
     [[nodiscard]] const CurvatureExtremes& extremes() const noexcept { return m_extremes; }
     static constexpr int extremeSamples = 17;
+    static constexpr std::size_t refinedSegments = 8;
 
 private:
     void measureSegment(const PiecewiseCurve& curve, int segment);
-    void total();
+    void total(const PiecewiseCurve& curve);
 
     std::vector<double> m_lengths;
     std::vector<Box> m_boxes;

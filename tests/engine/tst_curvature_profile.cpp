@@ -4,6 +4,7 @@
 
 #include "engine/analysis.h"
 #include "engine/curvature_profile.h"
+#include "engine/curve_measures.h"
 #include "support/engine_support.h"
 
 #include <QTest>
@@ -53,6 +54,38 @@ private slots:
             const double x = s.segment == 0 ? s.t - 1.0 : s.t;
             QVERIFY(std::abs(s.s - (F(x) + F(1))) < 1e-11);
         }
+    }
+
+    // y = x²/40 from x = -13 to 29 as one Bézier piece: its vertex (t = 13/42) lies between
+    // the samples, yet the panel's maximum and Properties' largest curvature are both the vertex's
+    // 1/20 to rounding, at the vertex's place and arc length.
+    void anExtremeBetweenSamplesIsFoundExactly()
+    {
+        const auto y = [](double x) { return x * x / 40.0; };
+        const Vec3 p0(-13, y(-13), 0), p3(29, y(29), 0);
+        const Vec3 q(8, y(-13) + (-13.0 / 20.0) * 21.0, 0);  // the tangents' meeting point
+        CurveSpec spec;
+        spec.kind = CurveKind::Bezier;
+        spec.points = {p0, p0 + 2.0 / 3.0 * (q - p0), p3 + 2.0 / 3.0 * (q - p3), p3};
+        const PiecewiseCurve curve = buildOrFail(spec);
+        const CurvatureProfile p = curvatureProfile(curve, 50);
+        const ProfileSample& top = p.samples[std::size_t(p.maximum)];
+        QVERIFY2(std::abs(top.kappa - 0.05) < 1e-12, qPrintable(QString::number(top.kappa, 'g', 17)));
+        QVERIFY(std::abs(top.t - 13.0 / 42.0) < 1e-6);
+        const auto G = [](double x) {  // arc length from 0: 10 (u sqrt(1 + u²) + asinh u), u = x/20
+            const double u = x / 20.0;
+            return 10.0 * (u * std::sqrt(1 + u * u) + std::asinh(u));
+        };
+        // a flat maximum's place is fixed only to about the square root of rounding: 1e-8 relative
+        QVERIFY(std::abs(top.s - (G(0) - G(-13))) < 1e-6);
+        // the samples alone are off by more than that
+        QVERIFY(std::abs(curvatureExtremes(curve, 17).maxCurvature - 0.05) > 1e-9);
+        CurveMeasures measures;
+        measures.measure(curve);
+        QVERIFY2(std::abs(measures.extremes().maxCurvature - 0.05) < 1e-12,
+                 qPrintable(QString::number(measures.extremes().maxCurvature, 'g', 17)));
+        // the least curvature, at the far end x = 29
+        QVERIFY(std::abs(p.samples[std::size_t(p.minimum)].kappa - 0.05 / std::pow(1 + 29.0 * 29.0 / 400.0, 1.5)) < 1e-12);
     }
 
     void placesAndLengthsConvertBothWays()

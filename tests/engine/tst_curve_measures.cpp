@@ -1,7 +1,7 @@
 // CurveMeasures keeps arc length, bounds and curvature/torsion maxima per segment: after local
 // edits that update only the re-solved segments, its totals equal arcLength(), boundingBox() and
-// curvatureExtremes() of the whole curve exactly
-// (same segments, same summation order); a changed segment count measures anew.
+// curvatureExtremes() of the whole curve exactly (same segments, same summation order), the
+// largest curvature refined between the samples; a changed segment count measures anew.
 
 #include "engine/curve_measures.h"
 #include "support/engine_support.h"
@@ -36,8 +36,22 @@ private slots:
                     QCOMPARE(measures.box().min, boundingBox(curve).min);
                     QCOMPARE(measures.box().max, boundingBox(curve).max);
                     const CurvatureExtremes whole = curvatureExtremes(curve, CurveMeasures::extremeSamples);
-                    QCOMPARE(measures.extremes().maxCurvature, whole.maxCurvature);
                     QCOMPARE(measures.extremes().maxTorsion, whole.maxTorsion);
+                    // the largest curvature: as measured afresh, no less than the samples' (or
+                    // denser samples'), and a curvature the curve has (at most the refined peak of
+                    // every segment)
+                    CurveMeasures fresh;
+                    fresh.measure(curve);
+                    QCOMPARE(measures.extremes().maxCurvature, fresh.extremes().maxCurvature);
+                    QVERIFY(measures.extremes().maxCurvature >= whole.maxCurvature);
+                    QVERIFY(measures.extremes().maxCurvature >= curvatureExtremes(curve, maxExtremeSamples).maxCurvature * (1 - 1e-9));
+                    if (move % 10 != 0)
+                        continue;  // the upper bound is slow to find
+                    double peak = 0.0;
+                    for (int segment = 0; segment < curve.segmentCount(); ++segment)
+                        for (int k = 0; k < 16; ++k)
+                            peak = std::max(peak, std::abs(curvature(curve, segment, curvaturePeak(curve, segment, k / 16.0, (k + 1) / 16.0))));
+                    QVERIFY(measures.extremes().maxCurvature <= peak * (1 + 1e-12));
                     QVERIFY(whole.maxTorsion > 0);  // random 3-D walks twist
                 }
             }
