@@ -3,6 +3,7 @@ add_library(curves_view STATIC
     curvature_comb.cpp
     curve_path_item.cpp
     curve_scene.cpp
+    curve_scene_drag.cpp
     curve_scene_measure.cpp
     curve_scene_transform.cpp
     coordinate_input.cpp
