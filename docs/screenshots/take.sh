@@ -31,3 +31,6 @@ session space-view pipe-route 'wait 2' 'key ctrl+4' 'wait 1' 'drag 800 250 770 2
 # Judging a curve: Compare Kinds (K), the Curvature panel (Ctrl+Shift+G), a measurement (M) from
 # the second point to the third
 session judging chapter-catmull-rom 'wait 2' 'key k' 'key ctrl+shift+g' 'wait 1' 'key m' 'click 454 342' 'wait 1' 'click 763 136' 'wait 1'
+# Bézier node types (a diamond at each corner, a square at the smooth node, a square with a dot
+# at the symmetric one) and the Transform tool (T) turning the heart by its knob
+session transform-tool bezier-nodes 'wait 2' 'key t' 'wait 1' 'press 635 132 725 165' 'wait 1'

@@ -201,16 +201,21 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
 
     // handle lines: Bézier controls to their anchors, Hermite knobs to their points
     painter->setPen(pen(controlColor, 1.0));
+    // every line that crosses the exposed area, though neither of its ends may lie in it (a
+    // partial repaint, under a rubber band or the Transform frame, would leave a gap)
+    const auto drawIfExposed = [&](const QPointF& a, const QPointF& b) {
+        if (QRectF(a, b).normalized().adjusted(-pixel, -pixel, pixel, pixel).intersects(exposed))
+            painter->drawLine(a, b);
+    };
     if (spec.kind == CurveKind::Bezier) {
-        for (int i : visible)
+        for (std::size_t i = 0; i < points.size(); ++i)
             if (i % 3 != 0) {
-                const int anchor = i % 3 == 1 ? i - 1 : (i + 1) % int(points.size());
-                painter->drawLine(m_view->toScene(points[std::size_t(i)]), m_view->toScene(points[std::size_t(anchor)]));
+                const std::size_t anchor = i % 3 == 1 ? i - 1 : (i + 1) % points.size();
+                drawIfExposed(m_view->toScene(points[i]), m_view->toScene(points[anchor]));
             }
     } else if (spec.kind == CurveKind::Hermite) {
-        for (int i : visible)
-            if (std::size_t(i) < spec.tangents.size())
-                painter->drawLine(m_view->toScene(points[std::size_t(i)]), tangentKnob(points[std::size_t(i)], spec.tangents[std::size_t(i)], *m_view));
+        for (std::size_t i = 0; i < points.size() && i < spec.tangents.size(); ++i)
+            drawIfExposed(m_view->toScene(points[i]), tangentKnob(points[i], spec.tangents[i], *m_view));
     }
     const double r = markerPixels * pixel;
     const bool editable = !c->locked;

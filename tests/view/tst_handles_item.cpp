@@ -1,7 +1,8 @@
 // The handles of the current curve: a handle is found within a few pixels of the cursor and not
 // beyond; a Hermite tangent's knob wins over the point it covers; a rubber band finds the points
 // inside it; and whether markers are drawn depends on how many lie in the whole view, never on
-// how much of it one repaint covers (else a partial repaint would draw what a full one hides).
+// how much of it one repaint covers (else a partial repaint would draw what a full one hides);
+// a handle's line is drawn wherever a repaint crosses it.
 
 #include "support/model_support.h"
 #include "view/handles_item.h"
@@ -84,6 +85,24 @@ private slots:
         QCOMPARE(inkedPixels(painted(item, QRectF(10, -60, 5, 5))), 0);  // a small repaint, few points in it: still hidden
         item.setCurve(doc.curveAt(1).id);
         QVERIFY(inkedPixels(painted(item, QRectF(0, -100, 100, 100))) > 50);  // few points: markers drawn
+    }
+
+    // A repaint of an area that a handle's line crosses, neither end inside it (under a rubber
+    // band or the Transform frame), draws the line there: no gap is left in it.
+    void aLineCrossingTheRepaintedAreaIsDrawn()
+    {
+        model::Project p;
+        p.curves.push_back(curves::test::makeCurve(CurveKind::Bezier, {Vec3(10, 10, 0), Vec3(90, 90, 0), Vec3(90, 10, 0), Vec3(95, 10, 0)}));
+        doc.reset(p);
+        view::HandlesItem item(doc, selection);
+        item.setCurve(doc.curveAt(0).id);
+        const QRectF middle(45, -55, 10, 10);  // around (50, 50), half way along the first handle's line
+        const QImage image = painted(item, middle);
+        int inked = 0;
+        for (int y = 4 * 45; y < 4 * 55; ++y)
+            for (int x = 4 * 45; x < 4 * 55; ++x)
+                inked += image.pixel(x, y) != qRgb(255, 255, 255) ? 1 : 0;
+        QVERIFY2(inked > 10, qPrintable(QString::number(inked)));
     }
 };
 
