@@ -358,6 +358,7 @@ void CurveScene::setPlane(Plane plane)
     cancelGesture();
     m_projection.plane = plane;
     rebuildItems();
+    refreshTransformFrame();  // the selection's box as this plane sees it
     emit planeChanged(plane);
 }
 
@@ -460,6 +461,10 @@ void CurveScene::mouseDoubleClickEvent(QGraphicsSceneMouseEvent* event)
     if (m_tool == Tool::Measure && event->button() == Qt::LeftButton) {
         measurePress(event->scenePos(), event->modifiers());  // two quick clicks are two places
         event->accept();
+        return;
+    }
+    if (m_tool == Tool::Transform && event->button() == Qt::LeftButton && transformPress(event->scenePos(), event->modifiers())) {
+        event->accept();  // a quick second click on a grip is a click, not an insertion
         return;
     }
     if (event->button() != Qt::LeftButton || handleAt(event->scenePos())) {
