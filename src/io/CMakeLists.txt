@@ -5,6 +5,7 @@ add_library(curves_io STATIC
     exporter.cpp
     json_syntax_error.cpp
     painted_drawing.cpp
+    point_text.cpp
     project_file.cpp
     project_reader.cpp
     project_writer.cpp
