@@ -2,6 +2,7 @@
 
 #include "io/exporter.h"
 #include "io/project_file.h"
+#include "io/point_text.h"
 #include "io/sample_csv.h"
 
 #include <QCommandLineParser>
@@ -74,6 +75,12 @@ struct Options {
                             tr("SVG, PDF, PNG: the side the drawing is seen from: top (x-y, the default), front (x-z), "
                                "right (y-z) or iso (isometric). DXF keeps the true 3-D curves."),
                             tr("VIEW")};
+    QCommandLineOption importFrom{QStringLiteral("import"),
+                                  tr("Make a project of the points in IN (.csv, .tsv, .txt: columns x, y[, z]; blank lines "
+                                     "or a \"curve\" column part curves); needs --output."),
+                                  tr("IN")};
+    QCommandLineOption output{QStringLiteral("output"), tr("--import: the project file to write."), tr("OUT")};
+    QCommandLineOption kind{QStringLiteral("kind"), tr("--import: the kind of the curves (default catmull-rom)."), tr("K")};
     QCommandLineOption help{{QStringLiteral("h"), QStringLiteral("help")}, tr("Show this help.")};
     QCommandLineOption version{{QStringLiteral("v"), QStringLiteral("version")}, tr("Show the version.")};
 
@@ -81,7 +88,8 @@ struct Options {
     {
         p.setApplicationDescription(tr("Curve Designer: design spline curves by hand.\n"
                                        "Without options it opens FILE in the designer."));
-        p.addOptions({sample, exportTo, page, landscape, fitToPage, dpi, width, curves, controlPoints, view, help, version});
+        p.addOptions({sample, exportTo, page, landscape, fitToPage, dpi, width, curves, controlPoints, view, importFrom, output, kind,
+                      help, version});
         p.addPositionalArgument(QStringLiteral("FILE"), tr("A Curve Designer project (.curves)."));
     }
 };
@@ -196,6 +204,37 @@ int exportDrawing(const QString& target, const QString& path, const io::ExportOp
     return Success;
 }
 
+int importPoints(const QString& in, const QString& out, const QString& kindName, QIODevice& err, Progress& progress)
+{
+    const auto kind = engine::kindFromName(kindName.toLower().toStdString());
+    if (!kind) {
+        say(err, tr("--kind: unknown kind \"%1\"").arg(kindName));
+        return InvalidInput;
+    }
+    if (!out.endsWith(QLatin1String(".curves"))) {
+        say(err, tr("--output: expected a project file ending in .curves, got \"%1\"").arg(out));
+        return InvalidInput;
+    }
+    progress.stage(tr("reading %1").arg(QFileInfo(in).fileName()));
+    auto imported = io::importPointsFile(in, *kind);
+    progress.end();
+    if (const auto* e = std::get_if<io::Error>(&imported)) {
+        say(err, e->text());
+        return InvalidInput;
+    }
+    model::Project project;
+    project.curves = std::get<std::vector<model::CurveData>>(std::move(imported));
+    if (auto problem = io::firstUnsolvableCurve(project, in)) {  // a Bézier needs 3k+1 points, a graph increasing x
+        say(err, problem->text());
+        return InvalidInput;
+    }
+    if (const auto e = io::saveProject(out, project)) {
+        say(err, e->text());
+        return InvalidInput;
+    }
+    return Success;
+}
+
 }  // namespace
 
 bool needsGuiApplication(const QStringList& arguments)
@@ -216,7 +255,7 @@ bool needsGuiApplication(const QStringList& arguments)
 bool isHeadless(const QStringList& arguments)
 {
     for (const QString& a : arguments.mid(1))
-        if (a.startsWith(QLatin1String("--sample")) || a.startsWith(QLatin1String("--export")) ||
+        if (a.startsWith(QLatin1String("--sample")) || a.startsWith(QLatin1String("--export")) || a.startsWith(QLatin1String("--import")) ||
             a == QLatin1String("-h") || a == QLatin1String("--help") || a == QLatin1String("-v") ||
             a == QLatin1String("--version"))
             return true;
@@ -242,6 +281,14 @@ int runCli(const QStringList& arguments, QIODevice& out, QIODevice& err, bool sh
         return Success;
     }
     const QStringList files = parser.positionalArguments();
+    if (parser.isSet(options.importFrom)) {
+        if (!parser.isSet(options.output) || !files.isEmpty() || parser.isSet(options.sample) || parser.isSet(options.exportTo)) {
+            say(err, tr("--import IN needs --output OUT.curves, and no other file or action"));
+            return InvalidInput;
+        }
+        return importPoints(parser.value(options.importFrom), parser.value(options.output),
+                            parser.isSet(options.kind) ? parser.value(options.kind) : QStringLiteral("catmull-rom"), err, progress);
+    }
     const bool sampling = parser.isSet(options.sample), exporting = parser.isSet(options.exportTo);
     if (sampling && exporting) {
         say(err, tr("choose one of --sample and --export"));
@@ -262,7 +309,7 @@ int runCli(const QStringList& arguments, QIODevice& out, QIODevice& err, bool sh
         }
         return exportDrawing(parser.value(options.exportTo), files.front(), std::get<io::ExportOptions>(exportOptions_), err, progress);
     }
-    say(err, tr("nothing to do: use --sample or --export, or run without options to open the designer"));
+    say(err, tr("nothing to do: use --sample, --export or --import, or run without options to open the designer"));
     return InvalidInput;
 }
 

@@ -1,6 +1,8 @@
 #include "io/point_text.h"
 
 #include <QCoreApplication>
+#include <QFile>
+#include <QFileInfo>
 #include <QLocale>
 #include <QRegularExpression>
 
@@ -187,7 +189,7 @@ ImportedPoints pointsFromTable(const TextTable& table, const TextColumns& column
             continue;
         }
         if (row.fields.front().startsWith(QLatin1Char('#'))) {
-            out.skipped.push_back({row.line, tr("a comment")});
+            out.skipped.push_back({row.line, tr("a comment"), true});
             continue;
         }
         if (row.fields.size() < needed) {
@@ -221,6 +223,52 @@ ImportedPoints pointsFromTable(const TextTable& table, const TextColumns& column
         ++out.pointCount;
     }
     return out;
+}
+
+std::vector<model::CurveData> curvesFromPoints(const ImportedPoints& points, engine::CurveKind kind)
+{
+    std::vector<model::CurveData> curves;
+    for (const ImportedPoints::Curve& c : points.curves) {
+        model::CurveData d;
+        bool bare = false;
+        (void)QLocale::c().toDouble(c.name, &bare);
+        d.name = !c.name.isEmpty() && !bare ? c.name : tr("Points %1").arg(curves.size() + 1);
+        d.spec.kind = kind;
+        d.spec.points = c.points;
+        const bool spatial = std::any_of(c.points.begin(), c.points.end(), [](const engine::Vec3& p) { return p.z() != 0.0; });
+        d.spec.dimension = spatial && !engine::isGraphKind(kind) ? 3 : 2;
+        if (d.spec.dimension == 2)
+            for (engine::Vec3& p : d.spec.points)
+                p.z() = 0.0;
+        if (kind == engine::CurveKind::Hermite)  // Catmull-Rom tangents to start from
+            for (std::size_t i = 0; i < c.points.size(); ++i) {
+                const engine::Vec3& before = d.spec.points[i > 0 ? i - 1 : i];
+                const engine::Vec3& after = d.spec.points[i + 1 < c.points.size() ? i + 1 : i];
+                d.spec.tangents.push_back(0.5 * (after - before));
+            }
+        curves.push_back(std::move(d));
+    }
+    return curves;
+}
+
+std::variant<std::vector<model::CurveData>, Error> importPointsFile(const QString& path, engine::CurveKind kind)
+{
+    constexpr qint64 maxBytes = qint64(1) << 30;
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return Error{path, QString(), tr("cannot be read: %1").arg(file.errorString())};
+    if (file.size() > maxBytes)
+        return Error{path, QString(), tr("is %1 bytes, more than the %2 a points file may have").arg(file.size()).arg(maxBytes)};
+    const QString text = QString::fromUtf8(file.readAll());
+    const TextLayout layout = detectLayout(text);
+    const TextTable table = splitTable(text, layout);
+    const ImportedPoints points = pointsFromTable(table, detectColumns(table), layout);
+    for (const ImportedPoints::Skipped& s : points.skipped)
+        if (!s.comment)
+            return Error{path, tr("line %1").arg(s.line), s.why};
+    if (points.curves.empty())
+        return Error{path, QString(), tr("has no points: expected lines of numbers like \"1.5, 2\"")};
+    return curvesFromPoints(points, kind);
 }
 
 }  // namespace curves::io

@@ -6,10 +6,13 @@
 // number and the reason, never dropped unsaid.
 
 #include "engine/curve_spec.h"
+#include "io/io_error.h"
+#include "model/project.h"
 
 #include <QString>
 #include <QStringList>
 
+#include <variant>
 #include <vector>
 
 namespace curves::io {
@@ -53,6 +56,7 @@ struct ImportedPoints {
     struct Skipped {
         int line = 0;
         QString why;
+        bool comment = false;  // a line starting with '#': listed, but no error
     };
     std::vector<Curve> curves;  // each with at least one point
     std::vector<Skipped> skipped;
@@ -62,5 +66,13 @@ struct ImportedPoints {
 // `pointLimit` points (the project loader's limit).
 [[nodiscard]] ImportedPoints pointsFromTable(const TextTable& table, const TextColumns& columns, const TextLayout& layout,
                                              qint64 pointLimit = 10'000'000);
+
+// The imported points as curves of `kind`: named by the curve column where it names them (not
+// by bare numbers, as --sample's indices), else "Points N"; 3-D where some z is not 0.
+[[nodiscard]] std::vector<model::CurveData> curvesFromPoints(const ImportedPoints& points, engine::CurveKind kind);
+
+// A whole file read as the command line's --import does: every line must give a point (or be
+// blank, a comment or the header), else the first that does not is the error.
+[[nodiscard]] std::variant<std::vector<model::CurveData>, Error> importPointsFile(const QString& path, engine::CurveKind kind);
 
 }  // namespace curves::io

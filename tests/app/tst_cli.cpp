@@ -214,6 +214,47 @@ private slots:
         }
     }
 
+    // --import: a points file becomes a project, curves parted by blank lines; --sample's CSV
+    // imports back to the very points it wrote; a bad line exits 2 naming it, writing nothing.
+    void importMakesAProjectOfPoints()
+    {
+        const auto write = [this](const char* name, const QByteArray& text) {
+            QFile f(dir.filePath(QLatin1String(name)));
+            if (f.open(QIODevice::WriteOnly))
+                f.write(text);
+            return f.fileName();
+        };
+        const QString csv = write("points.csv", "x;y\n0;0\n10,5;4\n20;-1\n\n0;10\n5;12\n9;10\n");
+        const QString out = dir.filePath(QStringLiteral("points.curves"));
+        Run r = run({QStringLiteral("--import"), csv, QStringLiteral("--kind"), QStringLiteral("natural"), QStringLiteral("--output"), out});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        auto loaded = io::loadProject(out);
+        QVERIFY(std::holds_alternative<io::LoadedProject>(loaded));
+        const model::Project& p = std::get<io::LoadedProject>(loaded).project;
+        QCOMPARE(p.curves.size(), std::size_t(2));
+        QCOMPARE(p.curves[0].spec.kind, CurveKind::Natural);
+        QCOMPARE(p.curves[0].spec.points, (std::vector{Vec3(0, 0, 0), Vec3(10.5, 4, 0), Vec3(20, -1, 0)}));
+        QCOMPARE(p.curves[1].name, QStringLiteral("Points 2"));
+        // --sample's CSV back
+        r = run({QStringLiteral("--sample"), QStringLiteral("4"), QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/helix.curves")});
+        QCOMPARE(r.exitCode, 0);
+        const QString samples = write("helix.csv", r.out);
+        const QString back = dir.filePath(QStringLiteral("helix-points.curves"));
+        QCOMPARE(run({QStringLiteral("--import"), samples, QStringLiteral("--output"), back}).exitCode, 0);
+        auto helix = io::loadProject(back);
+        QVERIFY(std::holds_alternative<io::LoadedProject>(helix));
+        const auto& points = std::get<io::LoadedProject>(helix).project.curves.front().spec.points;
+        QCOMPARE(points.front(), (Vec3(20, 0, 0)));  // the helix starts at (20, 0, 0)
+        QCOMPARE(std::get<io::LoadedProject>(helix).project.curves.front().spec.dimension, 3);
+        // a bad line: named, nothing written
+        const QString bad = write("bad.csv", "0,0\n1,one\n2,2\n");
+        const QString none = dir.filePath(QStringLiteral("none.curves"));
+        r = run({QStringLiteral("--import"), bad, QStringLiteral("--output"), none});
+        QCOMPARE(r.exitCode, 2);
+        QCOMPARE(QString::fromUtf8(r.err).trimmed(), QStringLiteral("curvedesigner: %1: line 2: column 2 is not a number: \"one\"").arg(bad));
+        QVERIFY(!QFile::exists(none));
+    }
+
     void exportWritesAnSvgOfTheVisibleCurves()
     {
         const QString out = dir.filePath(QStringLiteral("leaf.svg"));
