@@ -23,6 +23,7 @@ add_library(curves_app STATIC
     recovery_dialog.cpp
     shortcuts.cpp
     transform_dialog.cpp
+    import_points_dialog.cpp
     panels/curvature_panel.cpp
     panels/curves_panel.cpp
     panels/equations_panel.cpp

@@ -146,6 +146,7 @@ private:
     bool save();
     bool saveAsDialog();
     void exportDialog();
+    void importPointsDialog();
     void printPreview();
     [[nodiscard]] QString displayName() const;  // the file's name, or the example's, or empty
     void print();

@@ -87,6 +87,7 @@ void MainWindow::connectActions()
     connect(ui.actionSave, &QAction::triggered, this, &MainWindow::save);
     connect(ui.actionSaveAs, &QAction::triggered, this, &MainWindow::saveAsDialog);
     connect(ui.actionExport, &QAction::triggered, this, &MainWindow::exportDialog);
+    connect(ui.actionImportPoints, &QAction::triggered, this, &MainWindow::importPointsDialog);
     connect(ui.actionPrintPreview, &QAction::triggered, this, &MainWindow::printPreview);
     connect(ui.actionPrint, &QAction::triggered, this, &MainWindow::print);
     connect(ui.actionClose, &QAction::triggered, this, [this] {

@@ -234,6 +234,8 @@ std::vector<model::CurveData> curvesFromPoints(const ImportedPoints& points, eng
         (void)QLocale::c().toDouble(c.name, &bare);
         d.name = !c.name.isEmpty() && !bare ? c.name : tr("Points %1").arg(curves.size() + 1);
         d.spec.kind = kind;
+        if (kind == engine::CurveKind::CatmullRom)  // as a new curve drawn in the window
+            d.spec.parameterization = engine::Parameterization::Centripetal;
         d.spec.points = c.points;
         const bool spatial = std::any_of(c.points.begin(), c.points.end(), [](const engine::Vec3& p) { return p.z() != 0.0; });
         d.spec.dimension = spatial && !engine::isGraphKind(kind) ? 3 : 2;

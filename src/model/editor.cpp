@@ -81,6 +81,20 @@ CurveId Editor::addCurve(CurveData curve, int row)
     return id;
 }
 
+std::vector<CurveId> Editor::addCurves(std::vector<CurveData> curves, const QString& text)
+{
+    std::vector<CurveId> ids;
+    if (curves.empty())
+        return ids;
+    const MacroGuard step(m_document.undoStack(), text);
+    for (CurveData& c : curves) {
+        if (c.style.color == CurveStyle{}.color)
+            c.style.color = paletteColor(m_document.curveCount());
+        ids.push_back(addCurve(std::move(c), -1));  // each named after the ones before it
+    }
+    return ids;
+}
+
 void Editor::removeCurves(const std::vector<CurveId>& ids)
 {
     std::vector<CurveId> present;

@@ -26,6 +26,9 @@ public:
 
     // curves
     CurveId addCurve(engine::CurveKind kind, std::vector<engine::Vec3> points = {}, int row = -1);
+    // Several curves at the end of the list in one step `text` (an import); nameless ones get
+    // "Curve N", default-coloured ones the palette's next colours.
+    std::vector<CurveId> addCurves(std::vector<CurveData> curves, const QString& text);
     CurveId addCurve(CurveData curve, int row = -1);
     void removeCurves(const std::vector<CurveId>& ids);
     bool renameCurve(CurveId id, const QString& name);
