@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <iterator>
 #include <cmath>
 #include <optional>
 
@@ -236,16 +237,18 @@ std::vector<model::CurveData> curvesFromPoints(const ImportedPoints& points, eng
         d.spec.kind = kind;
         if (kind == engine::CurveKind::CatmullRom)  // as a new curve drawn in the window
             d.spec.parameterization = engine::Parameterization::Centripetal;
-        d.spec.points = c.points;
+        // a point repeated at once (as --sample writes each joint twice) would give a zero knot interval
+        std::unique_copy(c.points.begin(), c.points.end(), std::back_inserter(d.spec.points));
         const bool spatial = std::any_of(c.points.begin(), c.points.end(), [](const engine::Vec3& p) { return p.z() != 0.0; });
         d.spec.dimension = spatial && !engine::isGraphKind(kind) ? 3 : 2;
         if (d.spec.dimension == 2)
             for (engine::Vec3& p : d.spec.points)
                 p.z() = 0.0;
+        const std::size_t n = d.spec.points.size();
         if (kind == engine::CurveKind::Hermite)  // Catmull-Rom tangents to start from
-            for (std::size_t i = 0; i < c.points.size(); ++i) {
+            for (std::size_t i = 0; i < n; ++i) {
                 const engine::Vec3& before = d.spec.points[i > 0 ? i - 1 : i];
-                const engine::Vec3& after = d.spec.points[i + 1 < c.points.size() ? i + 1 : i];
+                const engine::Vec3& after = d.spec.points[i + 1 < n ? i + 1 : i];
                 d.spec.tangents.push_back(0.5 * (after - before));
             }
         curves.push_back(std::move(d));

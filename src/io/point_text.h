@@ -68,7 +68,8 @@ struct ImportedPoints {
                                              qint64 pointLimit = 10'000'000);
 
 // The imported points as curves of `kind`: named by the curve column where it names them (not
-// by bare numbers, as --sample's indices), else "Points N"; 3-D where some z is not 0.
+// by bare numbers, as --sample's indices), else "Points N"; 3-D where some z is not 0; a point
+// repeated on the next line kept once (a zero knot interval solves no chordal spline).
 [[nodiscard]] std::vector<model::CurveData> curvesFromPoints(const ImportedPoints& points, engine::CurveKind kind);
 
 // A whole file read as the command line's --import does: every line must give a point (or be
