@@ -273,10 +273,9 @@ void MainWindow::importPointsDialog()
     if (path.isEmpty())
         return;
     QFile file(path);
-    constexpr qint64 maxBytes = qint64(1) << 30;
-    if (!file.open(QIODevice::ReadOnly) || file.size() > maxBytes) {
+    if (!file.open(QIODevice::ReadOnly) || file.size() > io::maxPointFileBytes) {
         QMessageBox::warning(this, tr("Import Points"),
-                             file.size() > maxBytes ? tr("%1 is larger than the 1 GiB a points file may have.").arg(QFileInfo(path).fileName())
+                             file.size() > io::maxPointFileBytes ? tr("%1 is larger than the 1 GiB a points file may have.").arg(QFileInfo(path).fileName())
                                                     : tr("%1 cannot be read: %2").arg(QFileInfo(path).fileName(), file.errorString()));
         return;
     }

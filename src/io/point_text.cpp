@@ -258,12 +258,11 @@ std::vector<model::CurveData> curvesFromPoints(const ImportedPoints& points, eng
 
 std::variant<std::vector<model::CurveData>, Error> importPointsFile(const QString& path, engine::CurveKind kind)
 {
-    constexpr qint64 maxBytes = qint64(1) << 30;
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
         return Error{path, QString(), tr("cannot be read: %1").arg(file.errorString())};
-    if (file.size() > maxBytes)
-        return Error{path, QString(), tr("is %1 bytes, more than the %2 a points file may have").arg(file.size()).arg(maxBytes)};
+    if (file.size() > maxPointFileBytes)
+        return Error{path, QString(), tr("is %1 bytes, more than the %2 a points file may have").arg(file.size()).arg(maxPointFileBytes)};
     const QString text = QString::fromUtf8(file.readAll());
     const TextLayout layout = detectLayout(text);
     const TextTable table = splitTable(text, layout);

@@ -72,6 +72,8 @@ struct ImportedPoints {
 // repeated on the next line kept once (a zero knot interval solves no chordal spline).
 [[nodiscard]] std::vector<model::CurveData> curvesFromPoints(const ImportedPoints& points, engine::CurveKind kind);
 
+inline constexpr qint64 maxPointFileBytes = qint64(1) << 30;  // 1 GiB: a points file larger is refused
+
 // A whole file read as the command line's --import does: every line must give a point (or be
 // blank, a comment or the header), else the first that does not is the error.
 [[nodiscard]] std::variant<std::vector<model::CurveData>, Error> importPointsFile(const QString& path, engine::CurveKind kind);
