@@ -11,6 +11,7 @@ add_library(curves_io STATIC
     project_writer.cpp
     recovery_store.cpp
     sample_csv.cpp
+    svg_path.cpp
     svg_writer.cpp
 )
 add_library(curves::io ALIAS curves_io)

@@ -101,14 +101,14 @@ TextLayout detectLayout(const QString& text)
     layout.delimiter = TextLayout::Delimiter::Spaces;
     const QStringList body = sample.size() > 1 ? sample.mid(1) : sample;
     for (const auto& [character, delimiter] : candidates) {
-        // the count most lines share (a stray bad line must not decide), at least four lines in five
+        // the count most lines share (a stray bad line must not decide)
         std::vector<qsizetype> counts;
         for (const QString& l : body)
             counts.push_back(l.count(character));
         std::sort(counts.begin(), counts.end());
         const qsizetype typical = counts[counts.size() / 2];
         const auto agreeing = std::count(counts.begin(), counts.end(), typical);
-        if (typical > 0 && 5 * agreeing >= 4 * qsizetype(counts.size())) {
+        if (typical > 0 && 2 * agreeing > qsizetype(counts.size())) {
             layout.delimiter = delimiter;
             break;
         }

@@ -1,13 +1,16 @@
 // Points from text: the layout of comma, semicolon (with decimal commas), tab and space separated
 // files is detected, a header names the columns, blank lines part curves, --sample's CSV reads
 // back to the very points it wrote (a curve column parting them), a line that gives no point is
-// listed with its number and why, and the point limit holds.
+// listed with its number and why, the point limit holds, and every file of the bad-points corpus
+// gives its message.
 
 #include "io/point_text.h"
 #include "io/sample_csv.h"
 #include "support/model_support.h"
 
 #include <QBuffer>
+#include <QDir>
+#include <QFile>
 #include <QTest>
 
 using namespace curves;
@@ -100,6 +103,27 @@ private slots:
         QCOMPARE(p.skipped.size(), std::size_t(1));
         QCOMPARE(p.skipped[0].line, 4);
         QCOMPARE(p.skipped[0].why, QStringLiteral("more than 3 points: the rest is not read"));
+    }
+
+    void everyBadFileGivesItsMessage()
+    {
+        const QString dir = QStringLiteral(CURVES_TEST_DATA "/bad-points/");
+        QFile list(dir + QStringLiteral("expected.tsv"));
+        QVERIFY(list.open(QIODevice::ReadOnly | QIODevice::Text));
+        int cases = 0;
+        for (const QByteArray& line : list.readAll().split('\n')) {
+            if (line.isEmpty() || line.startsWith('#'))
+                continue;
+            const int tab = line.indexOf('\t');
+            const QString path = dir + QString::fromUtf8(line.left(tab));
+            const auto result = io::importPointsFile(path, engine::CurveKind::CatmullRom);
+            const auto* e = std::get_if<io::Error>(&result);
+            QVERIFY2(e, qPrintable(path));
+            QCOMPARE(e->text(), path + QStringLiteral(": ") + QString::fromUtf8(line.mid(tab + 1)));
+            ++cases;
+        }
+        QVERIFY(cases >= 10);
+        QCOMPARE(QDir(dir).entryList(QDir::Files).size(), cases + 1);  // every file has its message
     }
 };
 
