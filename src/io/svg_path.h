@@ -2,7 +2,7 @@
 // SVG path data (the `d` attribute, SVG 1.1's grammar) as cubic Bézier subpaths in the curve
 // file's layout (anchor, control, control, anchor, ...; a closed one without its last anchor):
 // lines become straight cubics (controls at thirds, exact), quadratics cubics by exact degree
-// elevation, elliptical arcs cubics of at most a few degrees each, within `arcTolerance` of the
+// elevation, elliptical arcs cubics of pieces short enough (at most 90°) to stay within `arcTolerance` of the
 // ellipse. Coordinates as written (the caller applies transforms and the y flip).
 
 #include "engine/curve_spec.h"
