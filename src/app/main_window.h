@@ -122,11 +122,8 @@ private:
     void pasteCurves();
     void deleteSelection();
     // main_window_shapes.cpp
-    struct TransformTarget {
-        std::vector<model::CurveId> curves;  // whole curves, or
-        model::CurveId pointsOf;             // the curve whose `points` move
-        std::vector<int> points;
-        bool spatial = false;                // a 3-D curve among them
+    struct TransformTarget : model::Selection::ShapeTarget {
+        bool spatial = false;  // a 3-D curve among them
         engine::Vec3 centre = engine::Vec3::Zero();
     };
     [[nodiscard]] TransformTarget transformTarget() const;

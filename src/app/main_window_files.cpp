@@ -272,14 +272,12 @@ void MainWindow::importPointsDialog()
                                                       tr("Points (*.csv *.tsv *.txt *.xyz *.dat);;All files (*)"));
     if (path.isEmpty())
         return;
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly) || file.size() > io::maxPointFileBytes) {
-        QMessageBox::warning(this, tr("Import Points"),
-                             file.size() > io::maxPointFileBytes ? tr("%1 is larger than the 1 GiB a points file may have.").arg(QFileInfo(path).fileName())
-                                                    : tr("%1 cannot be read: %2").arg(QFileInfo(path).fileName(), file.errorString()));
+    auto text = io::readPointsText(path);
+    if (const auto* e = std::get_if<io::Error>(&text)) {
+        QMessageBox::warning(this, tr("Import Points"), e->text());
         return;
     }
-    ImportPointsDialog dialog(QString::fromUtf8(file.readAll()), QFileInfo(path).fileName(), m_document.project().units, this);
+    ImportPointsDialog dialog(std::get<QString>(std::move(text)), QFileInfo(path).fileName(), m_document.project().units, this);
     if (dialog.exec() != QDialog::Accepted)
         return;
     std::vector<model::CurveData> curves = dialog.curves();

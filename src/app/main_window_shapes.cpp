@@ -8,6 +8,7 @@
 #include "app/transform_dialog.h"
 #include "engine/analysis.h"
 #include "engine/bezier_nodes.h"
+#include "model/drawing_bounds.h"
 #include "model/kind_names.h"
 #include "ui_main_window.h"
 #include "view/curve_scene.h"
@@ -16,6 +17,8 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QStatusBar>
+
+#include <algorithm>
 
 namespace curves::app {
 
@@ -40,27 +43,13 @@ QString reshapeReason(const model::CurveData& c, MapFit fit)
 
 MainWindow::TransformTarget MainWindow::transformTarget() const
 {
-    TransformTarget target;
-    const std::vector<model::CurveId>& chosen = m_selection->curves();
-    const model::CurveData* current = m_document.curve(m_selection->currentCurve());
-    engine::Box box;
-    if (chosen.size() <= 1 && current && !m_selection->points().empty()) {
-        target.pointsOf = current->id;
-        target.points = m_selection->points();
-        target.spatial = current->spec.dimension == 3;
-        for (int i : target.points)
-            box.include(current->spec.points[std::size_t(i)]);
-    } else {
-        target.curves = chosen.empty() && current ? std::vector<model::CurveId>{current->id} : chosen;
-        for (model::CurveId id : target.curves) {
-            const model::CurveData* c = m_document.curve(id);
-            target.spatial = target.spatial || (c && c->spec.dimension == 3);
-            if (const engine::PiecewiseCurve* solved = m_document.solved(id))
-                box.include(engine::boundingBox(*solved));
-            else if (c)
-                box.include(engine::boundingBox(std::span<const Vec3>(c->spec.points)));
-        }
-    }
+    TransformTarget target{m_selection->shapeTarget()};
+    const auto spatial = [this](model::CurveId id) {
+        const model::CurveData* c = m_document.curve(id);
+        return c && c->spec.dimension == 3;
+    };
+    target.spatial = spatial(target.pointsOf) || std::any_of(target.curves.begin(), target.curves.end(), spatial);
+    const engine::Box box = model::shapeTargetBox(m_document, target);
     target.centre = box.isEmpty() ? Vec3::Zero() : Vec3(0.5 * (box.min + box.max));
     return target;
 }
@@ -212,10 +201,8 @@ void MainWindow::updateNodeTypeActions(const model::CurveData* c)
     std::optional<engine::NodeType> shared;
     bool mixed = false;
     if (bezier) {
-        const int n = static_cast<int>(c->spec.points.size());
         for (int i : m_selection->points()) {
-            const int anchor = i % 3 == 0 ? i : (i % 3 == 1 ? i - 1 : (i + 1) % n);
-            const engine::NodeType type = engine::nodeTypeAt(c->spec, anchor);
+            const engine::NodeType type = engine::nodeTypeAt(c->spec, engine::anchorOf(c->spec, i));
             mixed = mixed || (shared && *shared != type);
             shared = type;
         }

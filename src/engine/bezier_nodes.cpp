@@ -103,6 +103,14 @@ void dropAllCorners(std::vector<NodeType>& nodes)
 
 }  // namespace
 
+int anchorOf(const CurveSpec& spec, int point) noexcept
+{
+    const int n = static_cast<int>(spec.points.size());
+    if (point % 3 == 0 || n == 0)
+        return point;
+    return point % 3 == 1 ? point - 1 : (point + 1) % n;
+}
+
 int anchorCount(const CurveSpec& spec) noexcept
 {
     return (static_cast<int>(spec.points.size()) + 2) / 3;

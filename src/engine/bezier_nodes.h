@@ -35,6 +35,9 @@ void insertNodes(CurveSpec& spec, int first, int count, const std::vector<NodeTy
 [[nodiscard]] std::vector<NodeType> nodesAmong(const CurveSpec& spec, int first, int count);
 void eraseNodes(CurveSpec& spec, int first, int count);
 
+// The anchor a Bézier point belongs to: itself, or the anchor a control is the handle of.
+[[nodiscard]] int anchorOf(const CurveSpec& spec, int point) noexcept;
+
 // The handles of the anchor at point index `anchor` (a multiple of 3): before and after it, or
 // -1 where an open curve ends.
 struct AnchorHandles {

@@ -256,14 +256,22 @@ std::vector<model::CurveData> curvesFromPoints(const ImportedPoints& points, eng
     return curves;
 }
 
-std::variant<std::vector<model::CurveData>, Error> importPointsFile(const QString& path, engine::CurveKind kind)
+std::variant<QString, Error> readPointsText(const QString& path)
 {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
         return Error{path, QString(), tr("cannot be read: %1").arg(file.errorString())};
     if (file.size() > maxPointFileBytes)
         return Error{path, QString(), tr("is %1 bytes, more than the %2 a points file may have").arg(file.size()).arg(maxPointFileBytes)};
-    const QString text = QString::fromUtf8(file.readAll());
+    return QString::fromUtf8(file.readAll());
+}
+
+std::variant<std::vector<model::CurveData>, Error> importPointsFile(const QString& path, engine::CurveKind kind)
+{
+    auto read = readPointsText(path);
+    if (auto* e = std::get_if<Error>(&read))
+        return std::move(*e);
+    const QString& text = std::get<QString>(read);
     const TextLayout layout = detectLayout(text);
     const TextTable table = splitTable(text, layout);
     const ImportedPoints points = pointsFromTable(table, detectColumns(table), layout);

@@ -74,6 +74,9 @@ struct ImportedPoints {
 
 inline constexpr qint64 maxPointFileBytes = qint64(1) << 30;  // 1 GiB: a points file larger is refused
 
+// A points file's text (UTF-8), refused when unreadable or over maxPointFileBytes.
+[[nodiscard]] std::variant<QString, Error> readPointsText(const QString& path);
+
 // A whole file read as the command line's --import does: every line must give a point (or be
 // blank, a comment or the header), else the first that does not is the error.
 [[nodiscard]] std::variant<std::vector<model::CurveData>, Error> importPointsFile(const QString& path, engine::CurveKind kind);

@@ -15,4 +15,21 @@ engine::Box visibleDrawingBox(const Document& document)
     return box;
 }
 
+engine::Box shapeTargetBox(const Document& document, const Selection::ShapeTarget& target)
+{
+    engine::Box box;
+    if (const CurveData* c = document.curve(target.pointsOf)) {
+        for (int i : target.points)
+            box.include(c->spec.points[std::size_t(i)]);
+        return box;
+    }
+    for (CurveId id : target.curves) {
+        if (const engine::PiecewiseCurve* solved = document.solved(id))
+            box.include(engine::boundingBox(*solved));
+        else if (const CurveData* c = document.curve(id))
+            box.include(engine::boundingBox(std::span<const engine::Vec3>(c->spec.points)));
+    }
+    return box;
+}
+
 }  // namespace curves::model

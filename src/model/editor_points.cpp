@@ -112,7 +112,7 @@ std::vector<PointDrag::Follower> nodeFollowers(const engine::CurveSpec& spec, st
         const int i = dragged[std::size_t(lead)];
         if (i % 3 == 0)
             continue;
-        const int anchor = i % 3 == 1 ? i - 1 : (i + 1) % n;
+        const int anchor = engine::anchorOf(spec, i);
         const engine::NodeType type = engine::nodeTypeAt(spec, anchor);
         if (moving[std::size_t(anchor)] || type == engine::NodeType::Corner)
             continue;
@@ -299,7 +299,7 @@ bool Editor::setNodeType(CurveId id, const std::vector<int>& points, engine::Nod
     std::vector<int> anchors;  // a selected handle stands for the node it belongs to
     for (int i : points)
         if (i >= 0 && i < n)
-            anchors.push_back(i % 3 == 0 ? i : (i % 3 == 1 ? i - 1 : (i + 1) % n));
+            anchors.push_back(engine::anchorOf(c->spec, i));
     std::sort(anchors.begin(), anchors.end());
     anchors.erase(std::unique(anchors.begin(), anchors.end()), anchors.end());
     if (anchors.empty())

@@ -77,6 +77,20 @@ void Selection::selectCurves(std::vector<CurveId> ids)
         setCurrentCurve(ordered.front());
 }
 
+Selection::ShapeTarget Selection::shapeTarget() const
+{
+    ShapeTarget target;
+    if (m_curves.size() <= 1 && m_document.curve(m_current) && !m_points.empty()) {
+        target.pointsOf = m_current;
+        target.points = m_points;
+    } else if (!m_curves.empty()) {
+        target.curves = m_curves;
+    } else if (m_document.curve(m_current)) {
+        target.curves = {m_current};
+    }
+    return target;
+}
+
 void Selection::toggleCurve(CurveId id)
 {
     std::vector<CurveId> ids = m_curves;

@@ -38,6 +38,15 @@ public:
     void selectCurves(std::vector<CurveId> ids);
     void toggleCurve(CurveId id);
 
+    // What a shape command (Transform, its tool, Flip) acts on: several whole curves, else the
+    // selected points of the current curve, else the current curve.
+    struct ShapeTarget {
+        std::vector<CurveId> curves;  // whole curves, or
+        CurveId pointsOf;             // the curve whose `points` move
+        std::vector<int> points;
+    };
+    [[nodiscard]] ShapeTarget shapeTarget() const;
+
 signals:
     void currentCurveChanged(curves::model::CurveId id);
     void pointsSelectionChanged();

@@ -192,12 +192,6 @@ private:
         double depth = 0.0;  // the frame's centre's depth coordinate
         QString typed;       // a value typed during the gesture
     };
-    struct TransformTarget {
-        std::vector<model::CurveId> curves;  // whole curves, or
-        model::CurveId pointsOf;             // the curve whose `points` move
-        std::vector<int> points;
-    };
-    [[nodiscard]] TransformTarget transformTarget() const;  // as the window's Transform commands pick it
     void connectTransformTool();
     void refreshTransformFrame();
     bool transformPress(const QPointF& pos, Qt::KeyboardModifiers modifiers);

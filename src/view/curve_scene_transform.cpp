@@ -8,6 +8,7 @@
 #include "view/curve_scene.h"
 
 #include "engine/analysis.h"
+#include "model/drawing_bounds.h"
 #include "view/transform_frame_item.h"
 
 #include <QKeyEvent>
@@ -17,6 +18,14 @@
 namespace curves::view {
 
 namespace {
+
+// A typed value: "1.5", "-30", "2,5" (a decimal comma), "1e-3".
+std::optional<double> typedNumber(const QString& typed)
+{
+    bool ok = false;
+    const double value = QLocale::c().toDouble(QString(typed).replace(QLatin1Char(','), QLatin1Char('.')), &ok);
+    return ok ? std::optional(value) : std::nullopt;
+}
 
 QPainterPath mappedCurve(const engine::PiecewiseCurve& curve, const engine::AffineMap& map, const Projection& view)
 {
@@ -31,20 +40,6 @@ QPainterPath mappedCurve(const engine::PiecewiseCurve& curve, const engine::Affi
 }
 
 }  // namespace
-
-CurveScene::TransformTarget CurveScene::transformTarget() const
-{
-    TransformTarget target;
-    const std::vector<model::CurveId>& chosen = m_selection.curves();
-    const model::CurveData* current = m_document.curve(m_selection.currentCurve());
-    if (chosen.size() <= 1 && current && !m_selection.points().empty()) {
-        target.pointsOf = current->id;
-        target.points = m_selection.points();
-    } else {
-        target.curves = chosen.empty() && current ? std::vector<model::CurveId>{current->id} : chosen;
-    }
-    return target;
-}
 
 void CurveScene::connectTransformTool()
 {
@@ -67,16 +62,8 @@ void CurveScene::refreshTransformFrame()
         m_transformFrame->setFrame(std::nullopt);
         return;
     }
-    const TransformTarget target = transformTarget();
-    engine::Box box;
-    if (const model::CurveData* c = m_document.curve(target.pointsOf)) {
-        for (int i : target.points)
-            box.include(c->spec.points[std::size_t(i)]);
-    } else {
-        for (model::CurveId id : target.curves)
-            if (const engine::PiecewiseCurve* solved = m_document.solved(id))
-                box.include(engine::boundingBox(*solved));
-    }
+    const model::Selection::ShapeTarget target = m_selection.shapeTarget();
+    const engine::Box box = model::shapeTargetBox(m_document, target);
     if (box.isEmpty() || (target.pointsOf.isValid() && target.points.size() < 2)) {
         m_transformFrame->setFrame(std::nullopt);  // one point has nothing to turn or scale
         return;
@@ -140,10 +127,9 @@ bool CurveScene::transformKey(QKeyEvent* event)
     case Qt::Key_Backspace: m_transform.typed.chop(1); break;
     case Qt::Key_Return:
     case Qt::Key_Enter: {
-        bool ok = false;
-        const double value = QLocale::c().toDouble(QString(m_transform.typed).replace(QLatin1Char(','), QLatin1Char('.')), &ok);
+        const std::optional<double> value = typedNumber(m_transform.typed);
         const std::optional<GestureAmount> amount =
-            ok ? typedAmount(m_transform.frame, m_transform.grip, value, event->modifiers() & Qt::ShiftModifier) : std::nullopt;
+            value ? typedAmount(m_transform.frame, m_transform.grip, *value, event->modifiers() & Qt::ShiftModifier) : std::nullopt;
         if (!amount) {
             emit message(tr("\"%1\" is not %2").arg(m_transform.typed, m_transform.grip == Grip::Rotate ? tr("an angle") : tr("a factor other than 0")));
             return true;
@@ -156,9 +142,8 @@ bool CurveScene::transformKey(QKeyEvent* event)
             return true;  // no other key acts while a grip is held
         m_transform.typed += text;
     }
-    bool ok = false;
-    const double value = QLocale::c().toDouble(QString(m_transform.typed).replace(QLatin1Char(','), QLatin1Char('.')), &ok);
-    const std::optional<GestureAmount> amount = ok ? typedAmount(m_transform.frame, m_transform.grip, value, false) : std::nullopt;
+    const std::optional<double> value = typedNumber(m_transform.typed);
+    const std::optional<GestureAmount> amount = value ? typedAmount(m_transform.frame, m_transform.grip, *value, false) : std::nullopt;
     if (m_transform.typed.isEmpty())
         m_transformFrame->clearPreview();
     else if (amount)
@@ -177,7 +162,7 @@ void CurveScene::previewTransform(const std::optional<GestureAmount>& amount, co
     }
     const engine::AffineMap map = gestureMap(*amount, m_projection, m_transform.depth);
     QPainterPath shapes;
-    const TransformTarget target = transformTarget();
+    const model::Selection::ShapeTarget target = m_selection.shapeTarget();
     if (const model::CurveData* c = m_document.curve(target.pointsOf)) {
         const double r = 3.0 * m_pixel;
         for (int i : target.points) {

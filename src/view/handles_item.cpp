@@ -1,5 +1,6 @@
 #include "view/handles_item.h"
 
+#include "engine/bezier_nodes.h"
 #include "view/handle_style.h"
 #include "view/scene_coordinates.h"
 
@@ -210,7 +211,7 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
     if (spec.kind == CurveKind::Bezier) {
         for (std::size_t i = 0; i < points.size(); ++i)
             if (i % 3 != 0) {
-                const std::size_t anchor = i % 3 == 1 ? i - 1 : (i + 1) % points.size();
+                const auto anchor = std::size_t(engine::anchorOf(spec, int(i)));
                 drawIfExposed(m_view->toScene(points[i]), m_view->toScene(points[anchor]));
             }
     } else if (spec.kind == CurveKind::Hermite) {

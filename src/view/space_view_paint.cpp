@@ -1,6 +1,7 @@
 // SpaceView's painting: the grid in z = 0 with the axes, the curves, the current curve's points,
 // the axis triad and the view's name.
 
+#include "engine/bezier_nodes.h"
 #include "view/handle_style.h"
 #include "view/scene_coordinates.h"
 #include "view/space_view.h"
@@ -109,7 +110,7 @@ void SpaceView::paintPoints(QPainter& painter) const
         for (std::size_t i = 0; i < points.size(); ++i) {
             if (!handle_style::isBezierControl(c->spec, i))
                 continue;
-            const std::size_t anchor = i % 3 == 1 ? i - 1 : (i + 1) % points.size();
+            const auto anchor = std::size_t(engine::anchorOf(c->spec, int(i)));
             const auto p = m_camera.toScreen(points[i], o), q = m_camera.toScreen(points[anchor], o);
             if (p && q)
                 painter.drawLine(*p, *q);
