@@ -12,6 +12,9 @@ add_library(curves_io STATIC
     recovery_store.cpp
     sample_csv.cpp
     svg_path.cpp
+    svg_reader.cpp
+    svg_shapes.cpp
+    svg_values.cpp
     svg_writer.cpp
 )
 add_library(curves::io ALIAS curves_io)

@@ -298,8 +298,24 @@ std::variant<std::vector<PathSubpath>, PathDataError> parsePathData(const QStrin
         }
         return out.take();
     } catch (const Failure& f) {
-        return PathDataError{f.offset, f.message};
+        return PathDataError{f.offset, f.message, out.take()};
     }
+}
+
+std::variant<std::vector<double>, PathDataError> parseNumberList(const QString& text)
+{
+    Tokens in(text);
+    std::vector<double> numbers;
+    try {
+        while (!in.atEnd()) {
+            if (!in.atNumber())
+                throw Failure{in.offset(), tr("expected a number, got \"%1\"").arg(text.mid(in.offset(), 1))};
+            numbers.push_back(in.number());
+        }
+    } catch (const Failure& f) {
+        return PathDataError{f.offset, f.message, {}};
+    }
+    return numbers;
 }
 
 }  // namespace curves::io

@@ -23,8 +23,13 @@ struct PathSubpath {
 struct PathDataError {
     qsizetype offset = 0;  // into the path data
     QString message;
+    std::vector<PathSubpath> drawn;  // what the data before the error draws (SVG renders up to it)
 };
 
 [[nodiscard]] std::variant<std::vector<PathSubpath>, PathDataError> parsePathData(const QString& d, double arcTolerance);
+
+// A list of numbers by the same grammar (comma-whitespace between, "10-5" is two): points,
+// viewBox. The error's offset is into the text.
+[[nodiscard]] std::variant<std::vector<double>, PathDataError> parseNumberList(const QString& text);
 
 }  // namespace curves::io

@@ -5,6 +5,7 @@ foreach(test
         tst_export)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::io Qt6::Gui)
 endforeach()
+curves_add_test(tst_svg_import SOURCES tst_svg_import.cpp LIBS curves::io Qt6::Gui Qt6::Svg)
 
 # SIGKILL during saves: a real subprocess saving over and over
 add_executable(save_worker save_worker.cpp)
