@@ -30,7 +30,7 @@ io::PathDataError error(const QString& d)
 {
     auto r = io::parsePathData(d, 1e-9);
     const auto* e = std::get_if<io::PathDataError>(&r);
-    return e ? *e : io::PathDataError{-1, QString()};
+    return e ? *e : io::PathDataError{-1, QString(), {}};
 }
 
 }  // namespace
