@@ -4,6 +4,7 @@
 #include "io/project_file.h"
 #include "io/point_text.h"
 #include "io/sample_csv.h"
+#include "io/svg_reader.h"
 
 #include <QCommandLineParser>
 #include <QElapsedTimer>
@@ -76,11 +77,12 @@ struct Options {
                                "right (y-z) or iso (isometric). DXF keeps the true 3-D curves."),
                             tr("VIEW")};
     QCommandLineOption importFrom{QStringLiteral("import"),
-                                  tr("Make a project of the points in IN (.csv, .tsv, .txt: columns x, y[, z]; blank lines "
+                                  tr("Make a project of the curves in IN: the paths and shapes of an SVG file (.svg, at true "
+                                     "size), or the points of a text file (.csv, .tsv, .txt: columns x, y[, z]; blank lines "
                                      "or a \"curve\" column part curves); needs --output."),
                                   tr("IN")};
     QCommandLineOption output{QStringLiteral("output"), tr("--import: the project file to write."), tr("OUT")};
-    QCommandLineOption kind{QStringLiteral("kind"), tr("--import: the kind of the curves (default catmull-rom)."), tr("K")};
+    QCommandLineOption kind{QStringLiteral("kind"), tr("--import of points: the kind of the curves (default catmull-rom)."), tr("K")};
     QCommandLineOption help{{QStringLiteral("h"), QStringLiteral("help")}, tr("Show this help.")};
     QCommandLineOption version{{QStringLiteral("v"), QStringLiteral("version")}, tr("Show the version.")};
 
@@ -204,26 +206,66 @@ int exportDrawing(const QString& target, const QString& path, const io::ExportOp
     return Success;
 }
 
-int importPoints(const QString& in, const QString& out, const QString& kindName, QIODevice& err, Progress& progress)
+bool isSvgFile(const QString& path)
 {
-    const auto kind = engine::kindFromName(kindName.toLower().toStdString());
-    if (!kind) {
-        say(err, tr("--kind: unknown kind \"%1\"").arg(kindName));
-        return InvalidInput;
+    return path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive);
+}
+
+// The curves of an SVG file in its own units; an element the file has wrong fails the import,
+// one that draws no curves (text, an image) is said on stderr.
+std::variant<model::Project, io::Error> svgProject(const QString& in, const std::optional<QString>& kindName, QIODevice& err)
+{
+    if (kindName)
+        return io::Error{{}, tr("--kind"), tr("the curves of an SVG file are Bézier curves; --kind is for points files")};
+    auto imported = io::importSvgFile(in);
+    if (auto* e = std::get_if<io::Error>(&imported)) {
+        e->source = in;  // as the user typed it
+        return std::move(*e);
     }
+    io::ImportedDrawing& d = std::get<io::ImportedDrawing>(imported);
+    if (const io::ImportNote* e = d.firstError())
+        return io::Error{in, e->location, e->message};
+    for (const io::ImportNote& n : d.notes)
+        say(err, in + QStringLiteral(": ") + n.text());
+    model::Project project;
+    project.title = d.title;
+    project.units = d.units;
+    project.curves = std::move(d.curves);
+    return project;
+}
+
+std::variant<model::Project, io::Error> pointsProject(const QString& in, const std::optional<QString>& kindName)
+{
+    const QString name = kindName.value_or(QStringLiteral("catmull-rom"));
+    const auto kind = engine::kindFromName(name.toLower().toStdString());
+    if (!kind)
+        return io::Error{{}, tr("--kind"), tr("unknown kind \"%1\"").arg(name)};
+    auto imported = io::importPointsFile(in, *kind);
+    if (auto* e = std::get_if<io::Error>(&imported))
+        return std::move(*e);
+    model::Project project;
+    project.curves = std::get<std::vector<model::CurveData>>(std::move(imported));
+    return project;
+}
+
+int importFile(const QString& in, const QString& out, const std::optional<QString>& kindName, QIODevice& err, Progress& progress)
+{
     if (!out.endsWith(QLatin1String(".curves"))) {
         say(err, tr("--output: expected a project file ending in .curves, got \"%1\"").arg(out));
         return InvalidInput;
     }
     progress.stage(tr("reading %1").arg(QFileInfo(in).fileName()));
-    auto imported = io::importPointsFile(in, *kind);
+    auto imported = isSvgFile(in) ? svgProject(in, kindName, err) : pointsProject(in, kindName);
     progress.end();
     if (const auto* e = std::get_if<io::Error>(&imported)) {
         say(err, e->text());
         return InvalidInput;
     }
-    model::Project project;
-    project.curves = std::get<std::vector<model::CurveData>>(std::move(imported));
+    const model::Project& project = std::get<model::Project>(imported);
+    if (project.curves.empty()) {
+        say(err, tr("%1: no curves to import").arg(QFileInfo(in).fileName()));
+        return InvalidInput;
+    }
     if (auto problem = io::firstUnsolvableCurve(project, in)) {  // a Bézier needs 3k+1 points, a graph increasing x
         say(err, problem->text());
         return InvalidInput;
@@ -286,8 +328,8 @@ int runCli(const QStringList& arguments, QIODevice& out, QIODevice& err, bool sh
             say(err, tr("--import IN needs --output OUT.curves, and no other file or action"));
             return InvalidInput;
         }
-        return importPoints(parser.value(options.importFrom), parser.value(options.output),
-                            parser.isSet(options.kind) ? parser.value(options.kind) : QStringLiteral("catmull-rom"), err, progress);
+        return importFile(parser.value(options.importFrom), parser.value(options.output),
+                          parser.isSet(options.kind) ? std::optional(parser.value(options.kind)) : std::nullopt, err, progress);
     }
     const bool sampling = parser.isSet(options.sample), exporting = parser.isSet(options.exportTo);
     if (sampling && exporting) {

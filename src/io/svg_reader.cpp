@@ -187,7 +187,7 @@ public:
                 m_result.title = child.text.simplified();
         walkChildren(root, transformOf(root).value_or(Affine()), style);
         if (m_arcElements > 0)
-            approximated(tr("the elliptical arcs of %1 elements (circles, ellipses, rounded rects, arcs in paths)").arg(m_arcElements));
+            arcsApproximated();
     }
     ImportedDrawing take() { return std::move(m_result); }
 
@@ -219,12 +219,13 @@ private:
         else if (int(m_result.notes.size()) == maxNotes)
             m_result.notes.push_back({ImportNote::Kind::Skipped, {}, tr("more notes are left out")});
     }
-    void approximated(const QString& what)
+    void arcsApproximated()
     {
         const double tolerance = 1e-9 * m_root.size * std::abs(m_root.toDocument.a);
         m_result.notes.push_back({ImportNote::Kind::Approximated, {},
-                                  tr("%1 drawn as cubic pieces within %2 %3").arg(what).arg(tolerance, 0, 'g', 3)
-                                      .arg(model::unitsName(m_root.units))});
+                                  tr("elliptical arcs drawn as cubic pieces within %1 %2 (circles, ellipses, rounded rects and "
+                                     "arcs in paths; elements with arcs: %3)")
+                                      .arg(tolerance, 0, 'g', 3).arg(model::unitsName(m_root.units)).arg(m_arcElements)});
     }
 
     std::optional<Affine> transformOf(const Node& n)

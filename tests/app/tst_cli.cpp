@@ -255,6 +255,49 @@ private slots:
         QVERIFY(!QFile::exists(none));
     }
 
+    // --import of an SVG file: its curves in its own units, what it skips said on stderr; an
+    // element it has wrong exits 2 naming the line and element, writing nothing.
+    void importMakesAProjectOfAnSvg()
+    {
+        const auto write = [this](const char* name, const QByteArray& text) {
+            QFile f(dir.filePath(QLatin1String(name)));
+            if (f.open(QIODevice::WriteOnly))
+                f.write(text);
+            return f.fileName();
+        };
+        const QString svg = write("drawing.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"4in\" height=\"2in\" viewBox=\"0 0 400 200\">\n"
+                                                 "<title>Two shapes</title>\n<circle id=\"wheel\" cx=\"100\" cy=\"100\" r=\"50\" stroke=\"red\"/>\n"
+                                                 "<path id=\"base\" d=\"M 0 190 H 400\" stroke=\"#00f\" stroke-width=\"2\"/>\n<text>label</text>\n</svg>\n");
+        const QString out = dir.filePath(QStringLiteral("drawing.curves"));
+        Run r = run({QStringLiteral("--import"), svg, QStringLiteral("--output"), out});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QVERIFY(r.err.contains("line 5, <text>: text is not imported"));
+        auto loaded = io::loadProject(out);
+        QVERIFY(std::holds_alternative<io::LoadedProject>(loaded));
+        const model::Project& p = std::get<io::LoadedProject>(loaded).project;
+        QCOMPARE(p.title, QStringLiteral("Two shapes"));
+        QCOMPARE(p.units, model::Units::Inches);
+        QCOMPARE(p.curves.size(), std::size_t(2));
+        QCOMPARE(p.curves[0].name, QStringLiteral("wheel"));
+        QCOMPARE(p.curves[0].spec.kind, CurveKind::Bezier);
+        QCOMPARE(p.curves[0].spec.points.front(), Vec3(1.5, -1, 0));  // 100 units to the inch
+        QVERIFY((p.curves[1].spec.points.back() - Vec3(4, -1.9, 0)).norm() < 1e-15);
+        QVERIFY(std::abs(p.curves[1].style.width - 0.02) < 1e-15);
+        // a broken element: named, nothing written
+        const QString bad = write("bad.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\">\n<path id=\"p\" d=\"M 0 0 Q 1\"/>\n</svg>\n");
+        const QString none = dir.filePath(QStringLiteral("none.curves"));
+        r = run({QStringLiteral("--import"), bad, QStringLiteral("--output"), none});
+        QCOMPARE(r.exitCode, 2);
+        QCOMPARE(QString::fromUtf8(r.err).trimmed(),
+                 QStringLiteral("curvedesigner: %1: line 2, <path id=\"p\">: d at offset 9: expected a number, got the end; the element is left out")
+                     .arg(bad));
+        QVERIFY(!QFile::exists(none));
+        r = run({QStringLiteral("--import"), svg, QStringLiteral("--kind"), QStringLiteral("natural"), QStringLiteral("--output"), none});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY(r.err.contains("--kind: the curves of an SVG file are Bézier curves"));
+        QVERIFY(!QFile::exists(none));
+    }
+
     void exportWritesAnSvgOfTheVisibleCurves()
     {
         const QString out = dir.filePath(QStringLiteral("leaf.svg"));

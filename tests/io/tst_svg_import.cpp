@@ -260,7 +260,7 @@ void TestSvgImport::shapesBecomeExactOrCloseCurves()
     QCOMPARE(engine::nodeTypeAt(circle->spec, 3), engine::NodeType::Symmetric);  // equal pieces
     const model::CurveData* ellipse = named(d, QStringLiteral("ellipse"));
     QCOMPARE(ellipse->spec.points.front(), Vec3(18, -10, 0));
-    QVERIFY(noteContaining(d, QStringLiteral("elliptical arcs of 3 elements")));
+    QVERIFY(noteContaining(d, QStringLiteral("elements with arcs: 3)")));
     QCOMPARE(noteContaining(d, QStringLiteral("elliptical arcs"))->kind, io::ImportNote::Kind::Approximated);
     // a quadratic raised exactly: controls at 2/3 towards its control point
     const model::CurveData* q = named(d, QStringLiteral("quadratic"));
