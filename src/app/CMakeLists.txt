@@ -13,6 +13,7 @@ add_library(curves_app STATIC
     export_dialog.cpp
     main_window.cpp
     main_window_files.cpp
+    main_window_import.cpp
     main_window_menus.cpp
     main_window_views.cpp
     main_window_recovery.cpp
@@ -24,6 +25,7 @@ add_library(curves_app STATIC
     shortcuts.cpp
     transform_dialog.cpp
     import_points_dialog.cpp
+    import_report_dialog.cpp
     panels/curvature_panel.cpp
     panels/curves_panel.cpp
     panels/equations_panel.cpp

@@ -144,6 +144,9 @@ private:
     bool saveAsDialog();
     void exportDialog();
     void importPointsDialog();
+    void importSvgDialog();
+    // Adds imported curves as one undo step and shows them: selected, the views zoomed to fit.
+    void addImportedCurves(std::vector<model::CurveData> curves, const QString& fileName);
     void printPreview();
     [[nodiscard]] QString displayName() const;  // the file's name, or the example's, or empty
     void print();

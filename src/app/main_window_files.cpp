@@ -2,7 +2,6 @@
 
 #include "app/main_window.h"
 
-#include "app/import_points_dialog.h"
 
 #include "app/autosaver.h"
 #include "app/background_work.h"
@@ -262,39 +261,6 @@ bool MainWindow::maybeSave()
     case QMessageBox::Discard: return true;
     default: return false;
     }
-}
-
-void MainWindow::importPointsDialog()
-{
-    QSettings settings;
-    const QString dir = settings.value(QStringLiteral("files/lastDirectory"), QDir::homePath()).toString();
-    const QString path = QFileDialog::getOpenFileName(this, tr("Import Points"), dir,
-                                                      tr("Points (*.csv *.tsv *.txt *.xyz *.dat);;All files (*)"));
-    if (path.isEmpty())
-        return;
-    auto text = io::readPointsText(path);
-    if (const auto* e = std::get_if<io::Error>(&text)) {
-        QMessageBox::warning(this, tr("Import Points"), e->text());
-        return;
-    }
-    ImportPointsDialog dialog(std::get<QString>(std::move(text)), QFileInfo(path).fileName(), m_document.project().units, this);
-    if (dialog.exec() != QDialog::Accepted)
-        return;
-    std::vector<model::CurveData> curves = dialog.curves();
-    if (curves.empty()) {
-        statusBar()->showMessage(tr("%1 gave no points").arg(QFileInfo(path).fileName()), 6000);
-        return;
-    }
-    const std::size_t count = curves.size();
-    const std::vector<model::CurveId> ids =
-        m_editor.addCurves(std::move(curves), tr("Import %1 curves from %2").arg(count).arg(QFileInfo(path).fileName()));
-    m_selection->setCurrentCurve(ids.front());
-    m_area->forEachCanvas([](view::CurveView& canvas) { canvas.zoomToFit(); });
-    statusBar()->showMessage(tr("Imported %1 points in %2 curves from %3; %4 lines gave no point")
-                                 .arg(dialog.points().pointCount).arg(count).arg(QFileInfo(path).fileName())
-                                 .arg(std::count_if(dialog.points().skipped.begin(), dialog.points().skipped.end(),
-                                                    [](const auto& s) { return !s.comment; })),
-                             8000);
 }
 
 void MainWindow::exportDialog()

@@ -88,6 +88,7 @@ void MainWindow::connectActions()
     connect(ui.actionSaveAs, &QAction::triggered, this, &MainWindow::saveAsDialog);
     connect(ui.actionExport, &QAction::triggered, this, &MainWindow::exportDialog);
     connect(ui.actionImportPoints, &QAction::triggered, this, &MainWindow::importPointsDialog);
+    connect(ui.actionImportSvg, &QAction::triggered, this, &MainWindow::importSvgDialog);
     connect(ui.actionPrintPreview, &QAction::triggered, this, &MainWindow::printPreview);
     connect(ui.actionPrint, &QAction::triggered, this, &MainWindow::print);
     connect(ui.actionClose, &QAction::triggered, this, [this] {

@@ -1,6 +1,8 @@
-// File ▸ Import ▸ Points… (Ctrl+Shift+O) through the window: the file dialog, then the import
+// File ▸ Import through the window. Points… (Ctrl+Shift+O): the file dialog, then the import
 // dialog with the layout detected (semicolons, decimal commas, a header), its summary and the
 // line that gives no point listed; the kind chosen there; the curves arrive in one undo step.
+// SVG… (Ctrl+I): the curves at true size in the drawing's units, the report of what was left out
+// shown first (Cancel imports nothing), none when only arcs were approximated.
 
 #include "support/gui_support.h"
 
@@ -10,9 +12,11 @@
 #include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QLabel>
+#include <QListWidget>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -63,6 +67,72 @@ private slots:
         QCOMPARE(w->document().curveAt(1).spec.points.size(), std::size_t(3));
         QVERIFY(w->document().solved(first.id));
         QCOMPARE(w->selection().currentCurve(), first.id);
+        w->document().undoStack().undo();
+        QCOMPARE(w->document().curveCount(), 0);
+        test::closeWindow(w);
+    }
+
+    void svgFromAFile()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        QCOMPARE(w->document().project().units, model::Units::Millimetres);
+        QTemporaryDir dir;
+        const auto write = [&](const char* name, const QByteArray& svg) {
+            QFile f(dir.filePath(QLatin1String(name)));
+            if (f.open(QIODevice::WriteOnly))
+                f.write(svg);
+            return f.fileName();
+        };
+        const QString withText = write("sign.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"2in\" height=\"1in\" viewBox=\"0 0 2 1\">\n"
+                                                   "<path id=\"edge\" d=\"M 0 0 L 2 0\" stroke=\"#ff0000\" stroke-width=\"0.01\"/>\n"
+                                                   "<text>SALE</text>\n</svg>\n");
+        const auto chooseFile = [](const QString& path) {
+            test::whenModal([](QWidget* d) { return qobject_cast<QFileDialog*>(d) != nullptr; },
+                            [path](QWidget* d) {
+                                auto* files = static_cast<QFileDialog*>(d);
+                                files->selectFile(path);
+                                QMetaObject::invokeMethod(files, "accept");
+                            });
+        };
+        // the report first: Cancel leaves the drawing as it was
+        chooseFile(withText);
+        QStringList notes;
+        test::whenModal([](QWidget* d) { return d->objectName() == QStringLiteral("importReport"); },
+                        [&](QWidget* d) {
+                            auto* list = d->findChild<QListWidget*>(QStringLiteral("reportNotes"));
+                            for (int i = 0; i < list->count(); ++i)
+                                notes << list->item(i)->text();
+                            d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Cancel)->click();
+                        });
+        const int steps = w->document().undoStack().count();
+        QTest::keySequence(w.get(), test::action(*w, "actionImportSvg")->shortcut());
+        QCOMPARE(notes, QStringList{QStringLiteral("Left out — line 3, <text>: text is not imported (in Inkscape, Path ▸ Object to Path makes it paths)")});
+        QCOMPARE(w->document().curveCount(), 0);
+        QCOMPARE(w->document().undoStack().count(), steps);
+        // Import: one undo step, in millimetres
+        chooseFile(withText);
+        test::whenModal([](QWidget* d) { return d->objectName() == QStringLiteral("importReport"); },
+                        [](QWidget* d) { d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click(); });
+        test::action(*w, "actionImportSvg")->trigger();  // the menu item
+        QCOMPARE(w->document().curveCount(), 1);
+        QCOMPARE(w->document().undoStack().count(), steps + 1);
+        const model::CurveData& edge = w->document().curveAt(0);
+        QCOMPARE(edge.name, QStringLiteral("edge"));
+        QCOMPARE(edge.spec.kind, CurveKind::Bezier);
+        QCOMPARE(edge.spec.points.back(), Vec3(50.8, 0, 0));  // 2 in
+        QCOMPARE(edge.style.color, QColor(255, 0, 0));
+        QVERIFY(std::abs(edge.style.width - 0.254) < 1e-15);
+        QVERIFY(w->document().solved(edge.id));
+        QCOMPARE(w->selection().currentCurve(), edge.id);
+        // only arcs approximated: no report, the approximation said in the status bar
+        chooseFile(write("ring.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"10mm\" height=\"10mm\" viewBox=\"0 0 10 10\">"
+                                     "<circle cx=\"5\" cy=\"5\" r=\"4\" stroke=\"blue\"/></svg>"));
+        test::action(*w, "actionImportSvg")->trigger();  // the menu item
+        QCOMPARE(w->document().curveCount(), 2);
+        QVERIFY(w->document().curveAt(1).spec.closed);
+        QVERIFY(w->statusBar()->currentMessage().contains(QStringLiteral("elliptical arcs drawn as cubic pieces")));
+        w->document().undoStack().undo();
         w->document().undoStack().undo();
         QCOMPARE(w->document().curveCount(), 0);
         test::closeWindow(w);

@@ -1,0 +1,100 @@
+// File ▸ Import: points from text, paths and shapes from SVG, each added as one undo step.
+#include "app/main_window.h"
+
+#include "app/import_points_dialog.h"
+#include "app/import_report_dialog.h"
+#include "io/svg_reader.h"
+#include "model/selection.h"
+#include "view/curve_view.h"
+#include "view/view_area.h"
+
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+
+#include <algorithm>
+
+namespace curves::app {
+
+namespace {
+
+// An open dialog for an import, in the directory of the last file opened or imported.
+QString importFileName(QWidget* parent, const QString& title, const QString& filter)
+{
+    QSettings settings;
+    const QString dir = settings.value(QStringLiteral("files/lastDirectory"), QDir::homePath()).toString();
+    const QString path = QFileDialog::getOpenFileName(parent, title, dir, filter);
+    if (!path.isEmpty())
+        settings.setValue(QStringLiteral("files/lastDirectory"), QFileInfo(path).absolutePath());
+    return path;
+}
+
+}  // namespace
+
+void MainWindow::addImportedCurves(std::vector<model::CurveData> curves, const QString& fileName)
+{
+    const std::size_t count = curves.size();
+    const std::vector<model::CurveId> ids = m_editor.addCurves(std::move(curves), tr("Import %1 curves from %2").arg(count).arg(fileName));
+    m_selection->setCurrentCurve(ids.front());
+    m_area->forEachCanvas([](view::CurveView& canvas) { canvas.zoomToFit(); });
+}
+
+void MainWindow::importPointsDialog()
+{
+    const QString path = importFileName(this, tr("Import Points"), tr("Points (*.csv *.tsv *.txt *.xyz *.dat);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    auto text = io::readPointsText(path);
+    if (const auto* e = std::get_if<io::Error>(&text)) {
+        QMessageBox::warning(this, tr("Import Points"), e->text());
+        return;
+    }
+    ImportPointsDialog dialog(std::get<QString>(std::move(text)), QFileInfo(path).fileName(), m_document.project().units, this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    std::vector<model::CurveData> curves = dialog.curves();
+    if (curves.empty()) {
+        statusBar()->showMessage(tr("%1 gave no points").arg(QFileInfo(path).fileName()), 6000);
+        return;
+    }
+    const std::size_t count = curves.size();
+    addImportedCurves(std::move(curves), QFileInfo(path).fileName());
+    statusBar()->showMessage(tr("Imported %1 points in %2 curves from %3; %4 lines gave no point")
+                                 .arg(dialog.points().pointCount).arg(count).arg(QFileInfo(path).fileName())
+                                 .arg(std::count_if(dialog.points().skipped.begin(), dialog.points().skipped.end(),
+                                                    [](const auto& s) { return !s.comment; })),
+                             8000);
+}
+
+void MainWindow::importSvgDialog()
+{
+    const QString path = importFileName(this, tr("Import SVG"), tr("SVG drawings (*.svg);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    const QString fileName = QFileInfo(path).fileName();
+    io::SvgReadOptions options;
+    options.units = m_document.project().units;  // true size in the drawing's units
+    auto imported = io::importSvgFile(path, options);
+    if (const auto* e = std::get_if<io::Error>(&imported)) {
+        QMessageBox::warning(this, tr("Import SVG"), e->text());
+        return;
+    }
+    io::ImportedDrawing& d = std::get<io::ImportedDrawing>(imported);
+    if (reportNeedsReading(d) || d.curves.empty()) {
+        ImportReportDialog report(d, fileName, this);
+        if (report.exec() != QDialog::Accepted || d.curves.empty())
+            return;
+    }
+    const std::size_t count = d.curves.size();
+    addImportedCurves(std::move(d.curves), fileName);
+    const auto approximated = std::find_if(d.notes.begin(), d.notes.end(),
+                                           [](const io::ImportNote& n) { return n.kind == io::ImportNote::Kind::Approximated; });
+    statusBar()->showMessage(tr("Imported %1 curves from %2").arg(count).arg(fileName) +
+                                 (approximated == d.notes.end() ? QString() : QStringLiteral("; ") + approximated->message),
+                             8000);
+}
+
+}  // namespace curves::app
