@@ -39,14 +39,11 @@ ImportReportDialog::ImportReportDialog(const io::ImportedDrawing& imported, cons
     auto* layout = new QVBoxLayout(this);
     const auto errors = std::count_if(imported.notes.begin(), imported.notes.end(),
                                       [](const io::ImportNote& n) { return n.kind == io::ImportNote::Kind::Error; });
-    auto* summary = new QLabel(
-        tr("%1 gives %2 curves with %3 points. %4 of its notes are about parts it has wrong; the others about what "
-           "is left out or approximated.")
-            .arg(fileName.toHtmlEscaped())
-            .arg(imported.curves.size())
-            .arg(imported.pointCount)
-            .arg(errors),
-        this);
+    QString text = tr("%1 gives %2 curves with %3 points.").arg(fileName.toHtmlEscaped()).arg(imported.curves.size()).arg(imported.pointCount);
+    if (errors > 0)
+        text += QLatin1Char(' ') + tr("Parts of it are wrong (%1 notes): they are drawn up to the error or left out.").arg(errors);
+    text += QLatin1Char(' ') + (imported.curves.empty() ? tr("There is nothing to import.") : tr("Import the curves without what the notes name?"));
+    auto* summary = new QLabel(text, this);
     summary->setObjectName(QStringLiteral("reportSummary"));
     summary->setWordWrap(true);
     layout->addWidget(summary);
