@@ -15,12 +15,14 @@ add_library(curves_engine STATIC
     curvature_profile.cpp
     curve_measures.cpp
     curve_spec.cpp
+    elliptic_arc.cpp
     flatten.cpp
     global_spline.cpp
     kind_comparison.cpp
     knots.cpp
     local_spline.cpp
     nearest_point.cpp
+    nurbs.cpp
     piecewise_curve.cpp
     polynomial.cpp
     polynomial_pieces.cpp

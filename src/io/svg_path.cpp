@@ -1,5 +1,7 @@
 #include "io/svg_path.h"
 
+#include "engine/elliptic_arc.h"
+
 #include <QCoreApplication>
 
 #include <algorithm>
@@ -166,8 +168,7 @@ private:
 };
 
 // SVG 1.1 implementation notes F.6.5-F.6.6: the endpoint form to the centre form, radii enlarged
-// when too small; then pieces short enough that the cubic (k = 4/3 tan(angle/4)) stays within the
-// tolerance: its radial error is about 1.2e-5 r angle^6 (2.7e-4 r at 90°).
+// when too small; then the engine's pieces within the tolerance (engine/elliptic_arc.h).
 void Builder::arcTo(double rx, double ry, double degrees, bool large, bool sweep, const Vec3& p)
 {
     if (p == m_at)
@@ -201,19 +202,11 @@ void Builder::arcTo(double rx, double ry, double degrees, bool large, bool sweep
         delta -= 2.0 * std::numbers::pi;
     else if (sweep && delta < 0)
         delta += 2.0 * std::numbers::pi;
-    const double r = std::max(rx, ry);
-    const double widest = std::min(std::numbers::pi / 2.0, std::pow(m_tolerance / (2.4e-5 * r), 1.0 / 6.0));
-    const int pieces = std::max(1, int(std::ceil(std::abs(delta) / widest - 1e-12)));
-    const auto onEllipse = [&](double x, double y) {
-        return Vec3(cx + rx * cosPhi * x - ry * sinPhi * y, cy + rx * sinPhi * x + ry * cosPhi * y, 0.0);
-    };
-    const double step = delta / pieces, k = 4.0 / 3.0 * std::tan(step / 4.0);
-    for (int j = 0; j < pieces; ++j) {
-        const double a = theta + j * step, b = a + step;
-        const Vec3 c1 = onEllipse(std::cos(a) - k * std::sin(a), std::sin(a) + k * std::cos(a));
-        const Vec3 c2 = onEllipse(std::cos(b) + k * std::sin(b), std::sin(b) - k * std::cos(b));
-        cubicTo(c1, c2, j + 1 == pieces ? p : onEllipse(std::cos(b), std::sin(b)));  // ends exactly where asked
-    }
+    const engine::EllipticArc arc{Vec3(cx, cy, 0.0), Vec3(rx * cosPhi, rx * sinPhi, 0.0), Vec3(-ry * sinPhi, ry * cosPhi, 0.0),
+                                  theta, delta};
+    const std::vector<engine::CubicBezier> pieces = engine::arcCubics(arc, m_tolerance);
+    for (std::size_t j = 0; j < pieces.size(); ++j)
+        cubicTo(pieces[j].c1, pieces[j].c2, j + 1 == pieces.size() ? p : pieces[j].p3);  // ends exactly where asked
     m_current.hasArcs = true;
 }
 

@@ -18,6 +18,7 @@ foreach(test
         tst_split_join
         tst_kind_comparison
         tst_curvature_profile
+        tst_nurbs
         tst_bezier_nodes)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::engine)
 endforeach()
