@@ -1,8 +1,11 @@
 # File formats: the project file (read, write, atomic save), CSV sampling and exporters.
 add_library(curves_io STATIC
     drawing.cpp
+    dxf_collector.cpp
+    dxf_reader.cpp
     dxf_writer.cpp
     exporter.cpp
+    import_report.cpp
     json_syntax_error.cpp
     painted_drawing.cpp
     point_text.cpp

@@ -2,10 +2,12 @@
 // What an importer (SVG, DXF) made of a file: its curves and a report of everything it skipped,
 // could not read or approximated, each with its place, so nothing is lost unsaid.
 
+#include "io/io_error.h"
 #include "model/project.h"
 
 #include <QString>
 
+#include <optional>
 #include <vector>
 
 namespace curves::io {
@@ -38,5 +40,10 @@ struct ImportedDrawing {
         return nullptr;
     }
 };
+
+// What a project file can hold, kept by every importer: stroke widths over the loader's limit
+// drawn at it and names cut to its length (each said in a note); more curves than a project may
+// have is an error.
+[[nodiscard]] std::optional<Error> keepWithinProjectLimits(ImportedDrawing& imported, const QString& source);
 
 }  // namespace curves::io

@@ -243,8 +243,8 @@ private:
         }
         if (o.contains(QStringLiteral("width"))) {
             s.width = number(o.value(QStringLiteral("width")), member(path, QStringLiteral("width")));
-            if (!(s.width > 0 && s.width <= 1000))
-                throw Failure{member(path, QStringLiteral("width")), tr("must be more than 0 and at most 1000, got %1").arg(s.width)};
+            if (!(s.width > 0 && s.width <= maxStrokeWidth))
+                throw Failure{member(path, QStringLiteral("width")), tr("must be more than 0 and at most %1, got %2").arg(maxStrokeWidth).arg(s.width)};
         }
         return s;
     }

@@ -24,6 +24,7 @@ inline constexpr qint64 maxFileBytes = 256LL * 1024 * 1024;
 inline constexpr qint64 maxTotalPoints = 10'000'000;
 inline constexpr double maxCoordinate = 1e12;
 inline constexpr int maxNameLength = 1000;
+inline constexpr double maxStrokeWidth = 1000.0;  // in the document's units
 inline constexpr qsizetype maxCurves = 1'000'000;
 inline constexpr int maxNestingDepth = 32;           // a project needs 5: curves[i].points[j][k]
 inline constexpr qsizetype maxStringBytes = 16384;  // as written, escapes included

@@ -508,6 +508,8 @@ std::variant<ImportedDrawing, Error> readSvg(const QByteArray& data, const QStri
     }
     ImportedDrawing out = walker.take();
     out.units = root.units;
+    if (auto e = keepWithinProjectLimits(out, source))
+        return *e;
     return out;
 }
 

@@ -10,12 +10,13 @@ cd "$(dirname "$0")/../.."
 build=${2:-build/fuzz}
 findings="$build/fuzz-findings"
 mkdir -p "$findings"
-for target in fuzz_project_loader fuzz_svg_reader fuzz_point_text; do
+for target in fuzz_project_loader fuzz_svg_reader fuzz_dxf_reader fuzz_point_text; do
     corpus="$build/fuzz-corpus/$target"
     mkdir -p "$corpus"
     case $target in
     fuzz_project_loader) seeds=(-name '*.curves'); dict=tests/fuzz/project.dict ;;
     fuzz_svg_reader) seeds=(-name '*.svg'); dict=tests/fuzz/svg.dict ;;
+    fuzz_dxf_reader) seeds=(-name '*.dxf'); dict=tests/fuzz/dxf.dict ;;
     fuzz_point_text) seeds=(-name '*.csv' -o -name '*.txt' -o -name '*.tsv'); dict= ;;
     esac
     find resources/examples tests/data docs \( "${seeds[@]}" \) -size -64k -exec cp -n {} "$corpus/" \;

@@ -2,6 +2,7 @@ foreach(test
         tst_project_io
         tst_point_text
         tst_svg_path
+        tst_dxf_import
         tst_export)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::io Qt6::Gui)
 endforeach()

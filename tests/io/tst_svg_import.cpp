@@ -458,6 +458,15 @@ void TestSvgImport::notesNameThePlace()
     QCOMPARE(note("odd"), QStringLiteral("line 9, <polyline>: points: an odd count of numbers (5); the last is left out; drawn up to there"));
     const model::CurveData* bad = named(d, QStringLiteral("bad"));
     QVERIFY(bad);  // drawn up to the error, as SVG renders it
+    // what a project cannot hold is brought within its limits, and said
+    const QByteArray longName = QByteArray("🍃").repeated(600);
+    const io::ImportedDrawing wide =
+        read(document("<path stroke=\"red\" stroke-width=\"1e48\" d=\"M0 0 L1 1\"><title>" + longName + "</title></path>"));
+    QCOMPARE(wide.curves.size(), std::size_t(1));
+    QCOMPARE(wide.curves[0].style.width, 1000.0);
+    QCOMPARE(wide.curves[0].name, QString::fromUtf8(QByteArray("🍃").repeated(500)));  // 1000 UTF-16 units, no half character
+    QVERIFY(noteContaining(wide, QStringLiteral("stroke widths over 1000 mm are drawn 1000 wide (curves: 1)")));
+    QVERIFY(noteContaining(wide, QStringLiteral("names longer than 1000 characters are cut")));
     QCOMPARE(bad->spec.points.back(), Vec3(5, -5, 0));
     QCOMPARE(d.firstError()->text(), note("bad"));
 }
