@@ -4,6 +4,7 @@
 #include "io/project_file.h"
 #include "io/point_text.h"
 #include "io/sample_csv.h"
+#include "io/dxf_reader.h"
 #include "io/svg_reader.h"
 
 #include <QCommandLineParser>
@@ -78,7 +79,7 @@ struct Options {
                             tr("VIEW")};
     QCommandLineOption importFrom{QStringLiteral("import"),
                                   tr("Make a project of the curves in IN: the paths and shapes of an SVG file (.svg, at true "
-                                     "size), or the points of a text file (.csv, .tsv, .txt: columns x, y[, z]; blank lines "
+                                     "size), the entities of a DXF file (.dxf), or the points of a text file (.csv, .tsv, .txt: columns x, y[, z]; blank lines "
                                      "or a \"curve\" column part curves); needs --output."),
                                   tr("IN")};
     QCommandLineOption output{QStringLiteral("output"), tr("--import: the project file to write."), tr("OUT")};
@@ -206,18 +207,18 @@ int exportDrawing(const QString& target, const QString& path, const io::ExportOp
     return Success;
 }
 
-bool isSvgFile(const QString& path)
+bool isDrawingFile(const QString& path)
 {
-    return path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive);
+    return path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive) || path.endsWith(QLatin1String(".dxf"), Qt::CaseInsensitive);
 }
 
-// The curves of an SVG file in its own units; an element the file has wrong fails the import,
+// The curves of an SVG or DXF file in its own units; a part the file has wrong fails the import,
 // one that draws no curves (text, an image) is said on stderr.
-std::variant<model::Project, io::Error> svgProject(const QString& in, const std::optional<QString>& kindName, QIODevice& err)
+std::variant<model::Project, io::Error> drawingProject(const QString& in, const std::optional<QString>& kindName, QIODevice& err)
 {
     if (kindName)
-        return io::Error{{}, tr("--kind"), tr("the curves of an SVG file are Bézier curves; --kind is for points files")};
-    auto imported = io::importSvgFile(in);
+        return io::Error{{}, tr("--kind"), tr("the curves of an SVG or DXF file keep their own kinds; --kind is for points files")};
+    auto imported = in.endsWith(QLatin1String(".dxf"), Qt::CaseInsensitive) ? io::importDxfFile(in) : io::importSvgFile(in);
     if (auto* e = std::get_if<io::Error>(&imported)) {
         e->source = in;  // as the user typed it
         return std::move(*e);
@@ -255,7 +256,7 @@ int importFile(const QString& in, const QString& out, const std::optional<QStrin
         return InvalidInput;
     }
     progress.stage(tr("reading %1").arg(QFileInfo(in).fileName()));
-    auto imported = isSvgFile(in) ? svgProject(in, kindName, err) : pointsProject(in, kindName);
+    auto imported = isDrawingFile(in) ? drawingProject(in, kindName, err) : pointsProject(in, kindName);
     progress.end();
     if (const auto* e = std::get_if<io::Error>(&imported)) {
         say(err, e->text());

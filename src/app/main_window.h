@@ -10,7 +10,9 @@
 
 #include <QMainWindow>
 
+#include <functional>
 #include <memory>
+#include <variant>
 
 class QDockWidget;
 class QLabel;
@@ -28,8 +30,10 @@ class ViewArea;
 }  // namespace curves::view
 
 namespace curves::io {
+struct Error;
+struct ImportedDrawing;
 struct RecoveryEntry;
-}
+}  // namespace curves::io
 
 namespace curves::engine {
 enum class StandardView;
@@ -145,6 +149,10 @@ private:
     void exportDialog();
     void importPointsDialog();
     void importSvgDialog();
+    void importDxfDialog();
+    // An SVG or DXF import: the file dialog, the report when it says more than approximations, the curves.
+    void importDrawingDialog(const QString& title, const QString& filter,
+                             const std::function<std::variant<io::ImportedDrawing, io::Error>(const QString&, model::Units)>& read);
     // Adds imported curves as one undo step and shows them: selected, the views zoomed to fit.
     void addImportedCurves(std::vector<model::CurveData> curves, const QString& fileName);
     void printPreview();

@@ -1,8 +1,9 @@
-// File ▸ Import: points from text, paths and shapes from SVG, each added as one undo step.
+// File ▸ Import: points from text, paths and shapes from SVG, entities from DXF, each added as one undo step.
 #include "app/main_window.h"
 
 #include "app/import_points_dialog.h"
 #include "app/import_report_dialog.h"
+#include "io/dxf_reader.h"
 #include "io/svg_reader.h"
 #include "model/selection.h"
 #include "view/curve_view.h"
@@ -71,15 +72,32 @@ void MainWindow::importPointsDialog()
 
 void MainWindow::importSvgDialog()
 {
-    const QString path = importFileName(this, tr("Import SVG"), tr("SVG drawings (*.svg);;All files (*)"));
+    importDrawingDialog(tr("Import SVG"), tr("SVG drawings (*.svg);;All files (*)"), [](const QString& path, model::Units units) {
+        io::SvgReadOptions options;
+        options.units = units;
+        return io::importSvgFile(path, options);
+    });
+}
+
+void MainWindow::importDxfDialog()
+{
+    importDrawingDialog(tr("Import DXF"), tr("DXF drawings (*.dxf);;All files (*)"), [](const QString& path, model::Units units) {
+        io::DxfReadOptions options;
+        options.units = units;
+        return io::importDxfFile(path, options);
+    });
+}
+
+void MainWindow::importDrawingDialog(const QString& title, const QString& filter,
+                                     const std::function<std::variant<io::ImportedDrawing, io::Error>(const QString&, model::Units)>& read)
+{
+    const QString path = importFileName(this, title, filter);
     if (path.isEmpty())
         return;
     const QString fileName = QFileInfo(path).fileName();
-    io::SvgReadOptions options;
-    options.units = m_document.project().units;  // true size in the drawing's units
-    auto imported = io::importSvgFile(path, options);
+    auto imported = read(path, m_document.project().units);  // true size in the drawing's units
     if (const auto* e = std::get_if<io::Error>(&imported)) {
-        QMessageBox::warning(this, tr("Import SVG"), e->text());
+        QMessageBox::warning(this, title, e->text());
         return;
     }
     io::ImportedDrawing& d = std::get<io::ImportedDrawing>(imported);
@@ -90,11 +108,11 @@ void MainWindow::importSvgDialog()
     }
     const std::size_t count = d.curves.size();
     addImportedCurves(std::move(d.curves), fileName);
-    const auto approximated = std::find_if(d.notes.begin(), d.notes.end(),
-                                           [](const io::ImportNote& n) { return n.kind == io::ImportNote::Kind::Approximated; });
-    statusBar()->showMessage(tr("Imported %1 curves from %2").arg(count).arg(fileName) +
-                                 (approximated == d.notes.end() ? QString() : QStringLiteral("; ") + approximated->message),
-                             8000);
+    QString approximated;
+    for (const io::ImportNote& n : d.notes)
+        if (n.kind == io::ImportNote::Kind::Approximated)
+            approximated += QStringLiteral("; ") + n.message;
+    statusBar()->showMessage(tr("Imported %1 curves from %2").arg(count).arg(fileName) + approximated, 8000);
 }
 
 }  // namespace curves::app

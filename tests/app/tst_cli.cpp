@@ -294,8 +294,38 @@ private slots:
         QVERIFY(!QFile::exists(none));
         r = run({QStringLiteral("--import"), svg, QStringLiteral("--kind"), QStringLiteral("natural"), QStringLiteral("--output"), none});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY(r.err.contains("--kind: the curves of an SVG file are Bézier curves"));
+        QVERIFY(r.err.contains("--kind: the curves of an SVG or DXF file keep their own kinds"));
         QVERIFY(!QFile::exists(none));
+    }
+
+    // --import of a DXF file: its entities in its $INSUNITS; our own DXF export imports back.
+    void importMakesAProjectOfADxf()
+    {
+        const QString out = dir.filePath(QStringLiteral("shapes.curves"));
+        Run r = run({QStringLiteral("--import"), QStringLiteral(CURVES_TEST_DATA "/dxf/inches-r2000.dxf"), QStringLiteral("--output"), out});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        QVERIFY(r.err.contains("polyline bulges drawn as cubic pieces"));
+        auto loaded = io::loadProject(out);
+        QVERIFY(std::holds_alternative<io::LoadedProject>(loaded));
+        const model::Project& p = std::get<io::LoadedProject>(loaded).project;
+        QCOMPARE(p.units, model::Units::Inches);
+        QCOMPARE(p.curves.size(), std::size_t(2));
+        QCOMPARE(p.curves[0].spec.points.back(), Vec3(2, 1, 0));
+        QVERIFY(p.curves[1].spec.closed);
+        // export, import back
+        const QString dxf = dir.filePath(QStringLiteral("leaf.dxf"));
+        QCOMPARE(run({QStringLiteral("--export"), dxf, QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/bezier-outline.curves")}).exitCode, 0);
+        const QString back = dir.filePath(QStringLiteral("leaf.curves"));
+        r = run({QStringLiteral("--import"), dxf, QStringLiteral("--output"), back});
+        QVERIFY2(r.exitCode == 0, r.err.constData());
+        auto original = io::loadProject(QStringLiteral(CURVES_SOURCE_DIR "/resources/examples/bezier-outline.curves"));
+        auto imported = io::loadProject(back);
+        QVERIFY(std::holds_alternative<io::LoadedProject>(imported));
+        const auto& a = std::get<io::LoadedProject>(original).project.curves;
+        const auto& b = std::get<io::LoadedProject>(imported).project.curves;
+        QCOMPARE(b.size(), a.size());
+        QCOMPARE(b.front().name, a.front().name);
+        QCOMPARE(b.front().spec.points, a.front().spec.points);  // a Bézier curve exported and imported: the very points
     }
 
     void exportWritesAnSvgOfTheVisibleCurves()

@@ -2,7 +2,8 @@
 // dialog with the layout detected (semicolons, decimal commas, a header), its summary and the
 // line that gives no point listed; the kind chosen there; the curves arrive in one undo step.
 // SVG… (Ctrl+I): the curves at true size in the drawing's units, the report of what was left out
-// shown first (Cancel imports nothing), none when only arcs were approximated.
+// shown first (Cancel imports nothing), none when only arcs were approximated. DXF…: the same
+// way, from the File ▸ Import menu.
 
 #include "support/gui_support.h"
 
@@ -13,6 +14,7 @@
 #include <QFileDialog>
 #include <QLabel>
 #include <QListWidget>
+#include <QMenu>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QStandardPaths>
@@ -133,6 +135,37 @@ private slots:
         QVERIFY(w->document().curveAt(1).spec.closed);
         QVERIFY(w->statusBar()->currentMessage().contains(QStringLiteral("elliptical arcs drawn as cubic pieces")));
         w->document().undoStack().undo();
+        w->document().undoStack().undo();
+        QCOMPARE(w->document().curveCount(), 0);
+        test::closeWindow(w);
+    }
+
+    void dxfFromAFile()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        test::whenModal([](QWidget* d) { return qobject_cast<QFileDialog*>(d) != nullptr; },
+                        [](QWidget* d) {
+                            auto* files = static_cast<QFileDialog*>(d);
+                            files->selectFile(QStringLiteral(CURVES_TEST_DATA "/dxf/shapes-r2018.dxf"));
+                            QMetaObject::invokeMethod(files, "accept");
+                        });
+        QString summary;
+        test::whenModal([](QWidget* d) { return d->objectName() == QStringLiteral("importReport"); },
+                        [&](QWidget* d) {
+                            summary = d->findChild<QLabel*>(QStringLiteral("reportSummary"))->text();
+                            d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+                        });
+        // through the menu, as a user finds it
+        QMenu* import = w->findChild<QMenu*>(QStringLiteral("menuImport"));
+        QVERIFY(import && import->actions().contains(test::action(*w, "actionImportDxf")));
+        test::action(*w, "actionImportDxf")->trigger();
+        QVERIFY2(summary.startsWith(QStringLiteral("shapes-r2018.dxf gives 16 curves")), qPrintable(summary));
+        QCOMPARE(w->document().curveCount(), 16);
+        const model::CurveData& line = w->document().curveAt(0);
+        QCOMPARE(line.name, QStringLiteral("Outline"));
+        QCOMPARE(line.spec.points.back(), Vec3(100, 0, 0));
+        QCOMPARE(line.style.color, QColor(255, 0, 0));
         w->document().undoStack().undo();
         QCOMPARE(w->document().curveCount(), 0);
         test::closeWindow(w);
