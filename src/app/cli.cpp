@@ -77,6 +77,12 @@ struct Options {
                             tr("SVG, PDF, PNG: the side the drawing is seen from: top (x-y, the default), front (x-z), "
                                "right (y-z) or iso (isometric). DXF keeps the true 3-D curves."),
                             tr("VIEW")};
+    QCommandLineOption dxfCurves{QStringLiteral("dxf-curves"),
+                                 tr("DXF: curves as one SPLINE per piece (pieces, the default: exact in every CAD program), one "
+                                    "SPLINE per curve (curve), or a polyline within --dxf-tolerance (polyline)."),
+                                 tr("HOW")};
+    QCommandLineOption dxfTolerance{QStringLiteral("dxf-tolerance"),
+                                    tr("DXF polyline: the largest distance from the curve in mm (default 0.01)."), tr("MM")};
     QCommandLineOption importFrom{QStringLiteral("import"),
                                   tr("Make a project of the curves in IN: the paths and shapes of an SVG file (.svg, at true "
                                      "size), the entities of a DXF file (.dxf), or the points of a text file (.csv, .tsv, .txt: columns x, y[, z]; blank lines "
@@ -91,7 +97,8 @@ struct Options {
     {
         p.setApplicationDescription(tr("Curve Designer: design spline curves by hand.\n"
                                        "Without options it opens FILE in the designer."));
-        p.addOptions({sample, exportTo, page, landscape, fitToPage, dpi, width, curves, controlPoints, view, importFrom, output, kind,
+        p.addOptions({sample, exportTo, page, landscape, fitToPage, dpi, width, curves, controlPoints, view, dxfCurves, dxfTolerance,
+                      importFrom, output, kind,
                       help, version});
         p.addPositionalArgument(QStringLiteral("FILE"), tr("A Curve Designer project (.curves)."));
     }
@@ -142,6 +149,23 @@ std::variant<io::ExportOptions, QString> exportOptions(const QCommandLineParser&
             return tr("--view: a DXF export keeps the true 3-D curves, seen from any side in CAD; "
                       "--view %1 applies to .svg, .pdf and .png").arg(parser.value(o.view));
         options.view = *view;
+    }
+    if (parser.isSet(o.dxfCurves)) {
+        const QString how = parser.value(o.dxfCurves).toLower();
+        if (how == QLatin1String("pieces"))
+            options.dxfCurves = io::ExportOptions::DxfCurves::SplinePerPiece;
+        else if (how == QLatin1String("curve"))
+            options.dxfCurves = io::ExportOptions::DxfCurves::SplinePerCurve;
+        else if (how == QLatin1String("polyline"))
+            options.dxfCurves = io::ExportOptions::DxfCurves::Polyline;
+        else
+            return tr("--dxf-curves: expected pieces, curve or polyline, got \"%1\"").arg(parser.value(o.dxfCurves));
+    }
+    if (parser.isSet(o.dxfTolerance)) {
+        bool ok = false;
+        options.dxfToleranceMm = parser.value(o.dxfTolerance).toDouble(&ok);
+        if (!ok || !(options.dxfToleranceMm >= 1e-6 && options.dxfToleranceMm <= 100))
+            return tr("--dxf-tolerance: expected millimetres from 0.000001 to 100, got \"%1\"").arg(parser.value(o.dxfTolerance));
     }
     return options;
 }

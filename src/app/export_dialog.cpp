@@ -34,6 +34,13 @@ ExportDialog::ExportDialog(const model::Document& document, model::CurveId curre
     ui.page->addItem(QStringLiteral("A4"), int(io::ExportOptions::Page::A4));
     ui.page->addItem(QStringLiteral("A3"), int(io::ExportOptions::Page::A3));
     ui.page->addItem(QStringLiteral("Letter"), int(io::ExportOptions::Page::Letter));
+    ui.dxfCurves->addItem(tr("One SPLINE per piece (exact in every CAD program)"), int(io::ExportOptions::DxfCurves::SplinePerPiece));
+    ui.dxfCurves->addItem(tr("One SPLINE per curve"), int(io::ExportOptions::DxfCurves::SplinePerCurve));
+    ui.dxfCurves->addItem(tr("A polyline within the tolerance (for CAM)"), int(io::ExportOptions::DxfCurves::Polyline));
+    connect(ui.dxfCurves, &QComboBox::currentIndexChanged, this, [this] {
+        m_ui->dxfTolerance->setEnabled(io::ExportOptions::DxfCurves(m_ui->dxfCurves->currentData().toInt()) ==
+                                       io::ExportOptions::DxfCurves::Polyline);
+    });
     for (engine::StandardView v : engine::allStandardViews)
         ui.view->addItem(io::viewDisplayName(v), int(v));
     ui.view->setCurrentIndex(ui.view->findData(int(view)));
@@ -78,6 +85,9 @@ void ExportDialog::restoreChoices(const QString& suggestedPath)
     ui.dpi->setValue(s.value(QStringLiteral("export/dpi"), 300.0).toDouble());
     ui.pixelWidth->setValue(s.value(QStringLiteral("export/width"), 0).toInt());
     ui.transparent->setChecked(s.value(QStringLiteral("export/transparent"), false).toBool());
+    ui.dxfCurves->setCurrentIndex(std::max(0, ui.dxfCurves->findData(s.value(QStringLiteral("export/dxfCurves"), 0))));
+    ui.dxfTolerance->setValue(s.value(QStringLiteral("export/dxfTolerance"), 0.01).toDouble());
+    ui.dxfTolerance->setEnabled(io::ExportOptions::DxfCurves(ui.dxfCurves->currentData().toInt()) == io::ExportOptions::DxfCurves::Polyline);
     const QString format = s.value(QStringLiteral("export/format"), QStringLiteral("svg")).toString();
     setPath(QFileInfo(suggestedPath).path() + QLatin1Char('/') + QFileInfo(suggestedPath).completeBaseName() +
             QLatin1Char('.') + format);
@@ -111,6 +121,8 @@ io::ExportOptions ExportDialog::options() const
     o.dpi = ui.dpi->value();
     o.pixelWidth = ui.pixelWidth->value();
     o.transparent = ui.transparent->isChecked();
+    o.dxfCurves = io::ExportOptions::DxfCurves(ui.dxfCurves->currentData().toInt());
+    o.dxfToleranceMm = ui.dxfTolerance->value();
     if (ExportFormat(ui.format->currentData().toInt()) != ExportFormat::Dxf)
         o.view = engine::StandardView(ui.view->currentData().toInt());
     return o;
@@ -131,6 +143,7 @@ void ExportDialog::formatChanged()
     const auto format = ExportFormat(m_ui->format->currentData().toInt());
     m_ui->pdf->setVisible(format == ExportFormat::Pdf);
     m_ui->png->setVisible(format == ExportFormat::Png);
+    m_ui->dxf->setVisible(format == ExportFormat::Dxf);
     m_ui->view->setEnabled(format != ExportFormat::Dxf);  // DXF: the true 3-D splines
     updateNotes();
     adjustSize();
@@ -162,6 +175,8 @@ void ExportDialog::accept()
     s.setValue(QStringLiteral("export/dpi"), ui.dpi->value());
     s.setValue(QStringLiteral("export/width"), ui.pixelWidth->value());
     s.setValue(QStringLiteral("export/transparent"), ui.transparent->isChecked());
+    s.setValue(QStringLiteral("export/dxfCurves"), ui.dxfCurves->currentData());
+    s.setValue(QStringLiteral("export/dxfTolerance"), ui.dxfTolerance->value());
     QDialog::accept();
 }
 

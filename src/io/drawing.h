@@ -30,6 +30,12 @@ struct ExportOptions {
     // The view drawn (SVG, PDF, PNG, print): the orthographic projection of the curves, exact
     // (the projected control points). DXF ignores it and keeps the true 3-D curves.
     engine::StandardView view = engine::StandardView::Top;
+    // DXF: how curves are written. One SPLINE per Bézier piece is exact in every reader (LibreCAD
+    // and QCAD ignore a SPLINE's knots and round a curve's corners); one SPLINE per curve keeps a
+    // curve one entity; a polyline within a tolerance serves CAM tools that take no splines.
+    enum class DxfCurves { SplinePerPiece, SplinePerCurve, Polyline };
+    DxfCurves dxfCurves = DxfCurves::SplinePerPiece;
+    double dxfToleranceMm = 0.01;  // Polyline: the largest distance from the curve
 };
 
 struct DrawnCurve {

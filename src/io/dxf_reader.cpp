@@ -156,6 +156,9 @@ public:
         } catch (const Error& e) {
             return e;
         }
+        joinChains();
+        for (model::CurveData& c : m_out.curves)
+            c.name = numbered(c.name);
         report();
         if (auto e = keepWithinProjectLimits(m_out, m_source))
             return *e;
@@ -267,14 +270,57 @@ private:
         return diagonal > 0 && std::isfinite(diagonal) ? diagonal : 1.0;
     }
 
-    QString curveName(const std::string& layerName)
+    static QString curveName(const std::string& layerName)
     {
         QString name = text(layerName);
         static const QRegularExpression ours(QStringLiteral("^C\\d+-(.+)$"));  // as our DXF export names layers
         if (const auto match = ours.match(name); match.hasMatch())
             name = match.captured(1);
+        return name;
+    }
+    QString numbered(const QString& name)
+    {
         const int n = ++m_perLayer[name];
         return n == 1 ? name : QStringLiteral("%1 %2").arg(name).arg(n);
+    }
+
+    // Entities that follow one another on a layer, each starting exactly where the one before ends
+    // (a curve written one SPLINE per piece, a profile of lines and arcs), become one curve.
+    void joinChains()
+    {
+        std::vector<model::CurveData> joined;
+        bool grown = false;
+        for (model::CurveData& c : m_out.curves) {
+            model::CurveData* last = joined.empty() ? nullptr : &joined.back();
+            const bool chains = last && last->name == c.name && last->style == c.style && last->visible == c.visible &&
+                                last->locked == c.locked && last->spec.kind == engine::CurveKind::Bezier &&
+                                c.spec.kind == engine::CurveKind::Bezier && !last->spec.closed && !c.spec.closed &&
+                                last->spec.points.back() == c.spec.points.front();
+            if (!chains) {
+                if (grown)
+                    finishChain(joined.back());
+                grown = false;
+                joined.push_back(std::move(c));
+                continue;
+            }
+            last->spec.points.insert(last->spec.points.end(), c.spec.points.begin() + 1, c.spec.points.end());
+            last->spec.dimension = std::max(last->spec.dimension, c.spec.dimension);
+            grown = true;
+        }
+        if (grown)
+            finishChain(joined.back());
+        m_out.curves = std::move(joined);
+    }
+    static void finishChain(model::CurveData& c)
+    {
+        std::vector<Vec3>& p = c.spec.points;
+        if (p.size() >= 7 && p.back() == p.front()) {
+            p.pop_back();
+            c.spec.closed = true;
+        }
+        c.spec.nodes = engine::detectedNodes(c.spec);
+        if (std::all_of(c.spec.nodes.begin(), c.spec.nodes.end(), [](engine::NodeType t) { return t == engine::NodeType::Corner; }))
+            c.spec.nodes.clear();
     }
 
     void convert(Placed& placed)

@@ -1,5 +1,6 @@
 #include "io/dxf_writer.h"
 
+#include "engine/analysis.h"
 #include "io/project_writer.h"
 
 #include <dl_dxf.h>
@@ -60,12 +61,75 @@ std::string layerName(std::size_t index, const QString& name)
 
 int insertionUnits(model::Units units)
 {
-    switch (units) {
-    case model::Units::Millimetres: return 4;
-    case model::Units::Inches: return 1;
-    case model::Units::Pixels: return 0;  // unitless: CAD has no pixel
+    return units == model::Units::Inches ? 1 : 4;  // CAD has no pixel: px drawings are written in mm
+}
+
+// What is written for one curve: its layer and entity attributes, its points in the file's units.
+struct CurveOut {
+    std::string layer;
+    DL_Attributes attributes;
+    std::vector<engine::CubicBezier> pieces;
+    bool closed = false;
+    bool planar = true;
+};
+
+void writeSpline(DL_Dxf& dxf, BufferWriter& w, const CurveOut& c, const engine::CubicBezier* first, std::size_t count)
+{
+    const std::vector<double> knots = bezierKnots(count);
+    DL_SplineData spline(3, int(knots.size()), int(3 * count + 1), 0, c.planar ? 8 : 0);
+    dxf.writeSpline(w, spline, c.attributes);
+    for (double k : knots)
+        dxf.writeKnot(w, DL_KnotData(k));
+    auto control = [&](const engine::Vec3& p) { dxf.writeControlPoint(w, DL_ControlPointData(p.x(), p.y(), p.z(), 1.0)); };
+    control(first->p0);
+    for (std::size_t i = 0; i < count; ++i) {
+        control(first[i].c1);
+        control(first[i].c2);
+        control(first[i].p3);
     }
-    return 0;
+}
+
+// The curve as a polyline within `tolerance`: LWPOLYLINE in the plane, a 3-D POLYLINE in space.
+void writePolyline(BufferWriter& w, const CurveOut& c, double tolerance)
+{
+    std::vector<engine::Vec3> vertices{c.pieces.front().p0};
+    for (const engine::CubicBezier& z : c.pieces)
+        engine::flattenPiece(z, tolerance, [&](const engine::Vec3& p) { vertices.push_back(p); });
+    if (c.closed && vertices.size() > 2)
+        vertices.pop_back();  // the closed flag joins the last vertex to the first
+    const int flags = (c.closed ? 1 : 0) | (c.planar ? 0 : 8);
+    if (c.planar) {
+        w.entity("LWPOLYLINE");
+        w.dxfString(100, "AcDbEntity");
+        w.entityAttributes(c.attributes);
+        w.dxfString(100, "AcDbPolyline");
+        w.dxfInt(90, int(vertices.size()));
+        w.dxfInt(70, flags);
+        for (const engine::Vec3& p : vertices) {
+            w.dxfReal(10, p.x());
+            w.dxfReal(20, p.y());
+        }
+        return;
+    }
+    w.entity("POLYLINE");
+    w.dxfString(100, "AcDbEntity");
+    w.entityAttributes(c.attributes);
+    w.dxfString(100, "AcDb3dPolyline");
+    w.dxfInt(66, 1);
+    w.coord(10, 0.0, 0.0, 0.0);
+    w.dxfInt(70, flags);
+    for (const engine::Vec3& p : vertices) {
+        w.entity("VERTEX");
+        w.dxfString(100, "AcDbEntity");
+        w.dxfString(8, c.layer);
+        w.dxfString(100, "AcDbVertex");
+        w.dxfString(100, "AcDb3dPolylineVertex");
+        w.coord(10, p.x(), p.y(), p.z());
+        w.dxfInt(70, 32);
+    }
+    w.entity("SEQEND");
+    w.dxfString(100, "AcDbEntity");
+    w.dxfString(8, c.layer);
 }
 
 // dxflib writes the OBJECTS section without owner handles (group 330); readers such as ezdxf's
@@ -117,8 +181,21 @@ std::vector<double> bezierKnots(std::size_t segments)
     return knots;
 }
 
-QByteArray dxfDocument(const Drawing& drawing)
+int nearestLineweight(double millimetres)
 {
+    static const int standard[] = {0, 5, 9, 13, 15, 18, 20, 25, 30, 35, 40, 50, 53, 60, 70, 80, 90, 100, 106, 120, 140, 158, 200, 211};
+    const double hundredths = millimetres * 100.0;
+    int best = 0;
+    for (const int w : standard)
+        if (std::abs(w - hundredths) < std::abs(best - hundredths))
+            best = w;
+    return best;
+}
+
+QByteArray dxfDocument(const Drawing& drawing, const ExportOptions& options)
+{
+    const double toMm = model::millimetresPerUnit(drawing.units);
+    const double scale = drawing.units == model::Units::Pixels ? toMm : 1.0;  // px are written as mm
     QByteArray out;
     BufferWriter w(out);
     DL_Dxf dxf;
@@ -164,22 +241,26 @@ QByteArray dxfDocument(const Drawing& drawing)
     w.sectionEnd();
     w.sectionEntities();
     for (std::size_t i = 0; i < drawing.curves.size(); ++i) {
-        const DrawnCurve& c = drawing.curves[i];
-        const std::vector<double> knots = bezierKnots(c.pieces.size());
-        const int controls = int(3 * c.pieces.size() + 1);
-        bool planar = true;
-        for (const engine::CubicBezier& z : c.pieces)
-            planar = planar && z.p0.z() == 0 && z.c1.z() == 0 && z.c2.z() == 0 && z.p3.z() == 0;
-        DL_SplineData spline(3, int(knots.size()), controls, 0, planar ? 8 : 0);
-        dxf.writeSpline(w, spline, DL_Attributes(layerName(i, c.name), 256, -1, "BYLAYER", 1.0));
-        for (double k : knots)
-            dxf.writeKnot(w, DL_KnotData(k));
-        auto control = [&](const engine::Vec3& p) { dxf.writeControlPoint(w, DL_ControlPointData(p.x(), p.y(), p.z(), 1.0)); };
-        control(c.pieces.front().p0);
-        for (const engine::CubicBezier& z : c.pieces) {
-            control(z.c1);
-            control(z.c2);
-            control(z.p3);
+        const DrawnCurve& d = drawing.curves[i];
+        CurveOut c;
+        c.layer = layerName(i, d.name);
+        c.attributes = DL_Attributes(c.layer, nearestAci(d.color), int(d.color.rgb() & 0xffffffu), nearestLineweight(d.width * toMm), "BYLAYER");
+        c.closed = d.closed;
+        c.pieces = d.pieces;
+        for (engine::CubicBezier& z : c.pieces) {
+            if (scale != 1.0)
+                z = {z.p0 * scale, z.c1 * scale, z.c2 * scale, z.p3 * scale};
+            c.planar = c.planar && z.p0.z() == 0 && z.c1.z() == 0 && z.c2.z() == 0 && z.p3.z() == 0;
+        }
+        switch (options.dxfCurves) {
+        case ExportOptions::DxfCurves::SplinePerCurve: writeSpline(dxf, w, c, c.pieces.data(), c.pieces.size()); break;
+        case ExportOptions::DxfCurves::SplinePerPiece:
+            for (const engine::CubicBezier& z : c.pieces)
+                writeSpline(dxf, w, c, &z, 1);
+            break;
+        case ExportOptions::DxfCurves::Polyline:
+            writePolyline(w, c, std::max(options.dxfToleranceMm, 1e-9) / (drawing.units == model::Units::Pixels ? 1.0 : toMm));
+            break;
         }
     }
     w.sectionEnd();

@@ -43,7 +43,7 @@ std::variant<QByteArray, Error> exportBytes(const Drawing& drawing, ExportFormat
 {
     switch (format) {
     case ExportFormat::Svg: return svgDocument(drawing);
-    case ExportFormat::Dxf: return dxfDocument(drawing);
+    case ExportFormat::Dxf: return dxfDocument(drawing, options);
     case ExportFormat::Pdf: return pdfDocument(drawing, options, target);
     case ExportFormat::Png: return pngImage(drawing, options, target);
     }

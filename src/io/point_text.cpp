@@ -1,5 +1,7 @@
 #include "io/point_text.h"
 
+#include "io/project_reader.h"
+
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
@@ -203,10 +205,12 @@ ImportedPoints pointsFromTable(const TextTable& table, const TextColumns& column
             if (column < 0)
                 continue;
             const QString& f = row.fields[column];
-            if (const auto v = numberIn(f, layout.decimalComma))
+            const auto v = numberIn(f, layout.decimalComma);
+            if (v && std::abs(*v) <= maxCoordinate)
                 p[axis] = *v;
             else if (why.isEmpty())
-                why = tr("column %1 is not a number: \"%2\"").arg(columnName(column), f.left(40));
+                why = v ? tr("column %1 is beyond ±1e12: \"%2\"").arg(columnName(column), f.left(40))
+                        : tr("column %1 is not a number: \"%2\"").arg(columnName(column), f.left(40));
         }
         if (!why.isEmpty()) {
             out.skipped.push_back({row.line, why});

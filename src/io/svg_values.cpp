@@ -91,7 +91,7 @@ std::optional<QColor> functionalColor(const QString& name, const QString& argume
                 return std::nullopt;
             channel[i] = std::clamp(*v, 0.0, 255.0);
         }
-        return QColor::fromRgbF(float(channel[0] / 255.0), float(channel[1] / 255.0), float(channel[2] / 255.0));
+        return QColor(int(std::lround(channel[0])), int(std::lround(channel[1])), int(std::lround(channel[2])));  // 8 bits, as files keep them
     }
     QString hue = parts[0];
     if (hue.endsWith(QLatin1String("deg")))
@@ -100,7 +100,8 @@ std::optional<QColor> functionalColor(const QString& name, const QString& argume
     if (!h || !s || !l || !parts[1].endsWith(QLatin1Char('%')) || !parts[2].endsWith(QLatin1Char('%')))
         return std::nullopt;
     const double turn = std::fmod(std::fmod(*h, 360.0) + 360.0, 360.0) / 360.0;
-    return QColor::fromHslF(float(turn), float(clamp01(*s)), float(clamp01(*l))).toRgb();
+    const QColor c = QColor::fromHslF(float(turn), float(clamp01(*s)), float(clamp01(*l))).toRgb();
+    return QColor(c.red(), c.green(), c.blue());  // 8 bits, as files keep them
 }
 
 std::optional<QColor> color(const QString& text)

@@ -409,6 +409,23 @@ private slots:
         QCOMPARE(std::lround(image.dotsPerMeterX() * 0.0254), 51L);
         QCOMPARE(run({QStringLiteral("--export"), png, QStringLiteral("--width"), QStringLiteral("321"), example}).exitCode, 0);
         QCOMPARE(QImage(png).width(), 321);
+        // DXF: SPLINEs per piece by default, one per curve, or polylines
+        const QString dxf = dir.filePath(QStringLiteral("opt.dxf"));
+        const auto entities = [&](const char* type) {
+            QFile d(dxf);
+            return d.open(QIODevice::ReadOnly) ? d.readAll().count(QByteArray("\n") + type + "\n") : -1;
+        };
+        const auto leaf = std::get<io::LoadedProject>(io::loadProject(example)).project;
+        const qsizetype pieces = qsizetype((leaf.curves[0].spec.points.size() + leaf.curves[1].spec.points.size()) / 3);
+        QCOMPARE(run({QStringLiteral("--export"), dxf, example}).exitCode, 0);
+        QCOMPARE(entities("SPLINE"), pieces);  // both curves closed: one piece per three points
+        QCOMPARE(run({QStringLiteral("--export"), dxf, QStringLiteral("--dxf-curves"), QStringLiteral("curve"), example}).exitCode, 0);
+        QCOMPARE(entities("SPLINE"), qsizetype(2));
+        QCOMPARE(run({QStringLiteral("--export"), dxf, QStringLiteral("--dxf-curves"), QStringLiteral("polyline"), QStringLiteral("--dxf-tolerance"),
+                      QStringLiteral("0.05"), example}).exitCode, 0);
+        QCOMPARE(entities("LWPOLYLINE"), qsizetype(2));
+        QCOMPARE(entities("SPLINE"), qsizetype(0));
+        QCOMPARE(run({QStringLiteral("--export"), dxf, QStringLiteral("--dxf-tolerance"), QStringLiteral("0"), example}).exitCode, 2);
         const QString svg = dir.filePath(QStringLiteral("opt.svg"));
         QCOMPARE(run({QStringLiteral("--export"), svg, QStringLiteral("--control-points"), example}).exitCode, 0);
         QFile f(svg);

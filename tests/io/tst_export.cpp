@@ -10,6 +10,7 @@
 // The tools come from Debian packages that .ci/install-deps installs; a missing tool fails.
 
 #include "engine/piecewise_curve.h"
+#include "io/dxf_writer.h"
 #include "io/exporter.h"
 #include "io/painted_drawing.h"
 #include "io/project_file.h"
@@ -333,33 +334,87 @@ private slots:
         QVERIFY(pageSizeIs(pdfPath, 121 / 25.4 * 72, 21 / 25.4 * 72));  // (100 + 1 + 20) x (1 + 20) mm
     }
 
+    // Every way of writing curves to DXF, read back by ezdxf: one SPLINE per curve (knots of
+    // multiplicity 3), one per piece (the default), a polyline within the tolerance; each entity
+    // with the curve's true colour and nearest lineweight; a px drawing written in millimetres.
+    void dxfReadsBackWithEzdxf_data()
+    {
+        QTest::addColumn<int>("mode");
+        QTest::addColumn<model::Units>("units");
+        QTest::newRow("spline per curve") << int(io::ExportOptions::DxfCurves::SplinePerCurve) << model::Units::Millimetres;
+        QTest::newRow("spline per piece") << int(io::ExportOptions::DxfCurves::SplinePerPiece) << model::Units::Millimetres;
+        QTest::newRow("polyline") << int(io::ExportOptions::DxfCurves::Polyline) << model::Units::Millimetres;
+        QTest::newRow("px as mm") << int(io::ExportOptions::DxfCurves::SplinePerPiece) << model::Units::Pixels;
+        QTest::newRow("polyline in inches") << int(io::ExportOptions::DxfCurves::Polyline) << model::Units::Inches;
+    }
     void dxfReadsBackWithEzdxf()
     {
+        QFETCH(int, mode);
+        QFETCH(model::Units, units);
         model::Project p = sampleProject();
+        p.units = units;
         model::CurveData space;  // and a 3-D curve
         space.name = QStringLiteral("Helix");
         space.spec.kind = engine::CurveKind::CatmullRom;
         space.spec.dimension = 3;
+        space.style.width = 0.5;
         for (int i = 0; i < 6; ++i)
             space.spec.points.push_back(Vec3(10 * std::cos(i), 10 * std::sin(i), 2.5 * i));
         p.curves.push_back(space);
+        io::ExportOptions options;
+        options.dxfCurves = io::ExportOptions::DxfCurves(mode);
+        options.dxfToleranceMm = 0.02;
         const QString dxfPath = dir.filePath(QStringLiteral("drawing.dxf")), expectedPath = dir.filePath(QStringLiteral("expected.json"));
-        QVERIFY(write(dxfPath, exported(p, io::ExportFormat::Dxf)));
-        QJsonArray splines;
+        QVERIFY(write(dxfPath, exported(p, io::ExportFormat::Dxf, options)));
+        const double scale = units == model::Units::Pixels ? 25.4 / 96 : 1.0;  // px are written as mm
+        QJsonArray splines, polylines;
         for (std::size_t i = 0; i < p.curves.size(); ++i) {
-            QJsonArray points;
             const auto pieces = engineBezier(p.curves[i]);
-            auto add = [&](const Vec3& v) { points.append(QJsonArray{v.x(), v.y(), v.z()}); };
-            add(pieces.front().p0);
-            for (const auto& z : pieces) {
-                add(z.c1);
-                add(z.c2);
-                add(z.p3);
+            const QString layer = QStringLiteral("C%1-%2").arg(i + 1).arg(p.curves[i].name);
+            const int lineweight = io::nearestLineweight(p.curves[i].style.width * model::millimetresPerUnit(units));
+            const qint64 color = p.curves[i].style.color.rgb() & 0xffffff;
+            auto add = [&](QJsonArray& points, const Vec3& v) { points.append(QJsonArray{v.x() * scale, v.y() * scale, v.z() * scale}); };
+            auto entry = [&](const QJsonArray& points) {
+                return QJsonObject{{QStringLiteral("layer"), layer}, {QStringLiteral("control_points"), points},
+                                   {QStringLiteral("true_color"), color}, {QStringLiteral("lineweight"), lineweight}};
+            };
+            if (options.dxfCurves == io::ExportOptions::DxfCurves::SplinePerCurve) {
+                QJsonArray points;
+                add(points, pieces.front().p0);
+                for (const auto& z : pieces) {
+                    add(points, z.c1);
+                    add(points, z.c2);
+                    add(points, z.p3);
+                }
+                splines.append(entry(points));
+            } else if (options.dxfCurves == io::ExportOptions::DxfCurves::SplinePerPiece) {
+                for (const auto& z : pieces) {
+                    QJsonArray points;
+                    for (const Vec3& v : {z.p0, z.c1, z.c2, z.p3})
+                        add(points, v);
+                    splines.append(entry(points));
+                }
+            } else {
+                QJsonArray all;
+                for (const auto& z : pieces) {
+                    QJsonArray piece;
+                    for (const Vec3& v : {z.p0, z.c1, z.c2, z.p3})
+                        add(piece, v);
+                    all.append(piece);
+                }
+                QJsonObject polyline = entry({});
+                polyline.remove(QStringLiteral("control_points"));
+                polyline.insert(QStringLiteral("pieces"), all);
+                polyline.insert(QStringLiteral("closed"), p.curves[i].spec.closed);
+                polylines.append(polyline);
             }
-            splines.append(QJsonObject{{QStringLiteral("layer"), QStringLiteral("C%1-%2").arg(i + 1).arg(p.curves[i].name)},
-                                       {QStringLiteral("control_points"), points}});
         }
-        QVERIFY(write(expectedPath, QJsonDocument(QJsonObject{{QStringLiteral("insunits"), 4}, {QStringLiteral("splines"), splines}}).toJson()));
+        const double tolerance = options.dxfToleranceMm / (units == model::Units::Inches ? 25.4 : 1.0);
+        QVERIFY(write(expectedPath, QJsonDocument(QJsonObject{{QStringLiteral("insunits"), units == model::Units::Inches ? 1 : 4},
+                                                              {QStringLiteral("splines"), splines},
+                                                              {QStringLiteral("polylines"), polylines},
+                                                              {QStringLiteral("tolerance"), tolerance}})
+                                        .toJson()));
         int code = -1;
         const QByteArray result = run(QStringLiteral("/usr/bin/python3"), {QStringLiteral(CURVES_SOURCE_DIR "/tests/io/check_dxf.py"), dxfPath, expectedPath}, &code);
         QVERIFY2(code == 0 && result.trimmed() == "ok", result.constData());

@@ -304,6 +304,8 @@ void TestSvgImport::styleColoursAndWidths_data()
     QTest::newRow("keyword") << QByteArray("<path stroke=\"SteelBlue\" d=\"M0 0 L1 1\"/>") << QColor(70, 130, 180) << 1.0;
     QTest::newRow("rgb") << QByteArray("<path stroke=\"rgb(10, 20, 30)\" d=\"M0 0 L1 1\"/>") << QColor(10, 20, 30) << 1.0;
     QTest::newRow("rgb percent") << QByteArray("<path stroke=\"rgb(100%,0%,0%)\" d=\"M0 0 L1 1\"/>") << QColor(255, 0, 0) << 1.0;
+    QTest::newRow("rgb percent, as poppler writes") << QByteArray("<path stroke=\"rgb(17.254639%,62.744141%,17.254639%)\" d=\"M0 0 L1 1\"/>")
+                                                     << QColor(0x2c, 0xa0, 0x2c) << 1.0;
     QTest::newRow("rgba spaces") << QByteArray("<path stroke=\"rgba(0 0 255 / 50%)\" d=\"M0 0 L1 1\"/>") << QColor(0, 0, 255) << 1.0;
     QTest::newRow("hsl") << QByteArray("<path stroke=\"hsl(120, 100%, 50%)\" d=\"M0 0 L1 1\"/>") << QColor(0, 255, 0) << 1.0;
     QTest::newRow("inherited") << QByteArray("<g stroke=\"blue\" stroke-width=\"0.5\"><path d=\"M0 0 L1 1\"/></g>") << QColor(0, 0, 255) << 0.5;
@@ -326,6 +328,8 @@ void TestSvgImport::styleColoursAndWidths()
     const io::ImportedDrawing d = read(document(element));  // 1 user unit = 1 mm
     QCOMPARE(d.curves.size(), std::size_t(1));
     QCOMPARE(d.curves[0].style.color, color);
+    QCOMPARE(d.curves[0].style.color.name(QColor::HexRgb), color.name(QColor::HexRgb));
+    QCOMPARE(d.curves[0].style.color.rgba64(), QColor(color.rgb()).rgba64());  // 8 bits a channel: saved as #rrggbb
     QVERIFY2(std::abs(d.curves[0].style.width - width) < 1e-12, qPrintable(QString::number(d.curves[0].style.width)));
     QVERIFY2(d.notes.empty(), qPrintable(d.notes.empty() ? QString() : d.notes.front().text()));
 }
