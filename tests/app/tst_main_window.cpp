@@ -306,6 +306,11 @@ private slots:
             seen = true;
             dialog->setPath(target);
             QCOMPARE(dialog->options().curves, io::ExportOptions::Curves::Visible);
+            QCOMPARE(dialog->options().dxfCurves, io::ExportOptions::DxfCurves::SplinePerPiece);  // exact in every CAD program
+            auto* how = dialog->findChild<QComboBox*>(QStringLiteral("dxfCurves"));
+            QVERIFY(how && how->isVisibleTo(dialog));
+            how->setCurrentIndex(how->findData(int(io::ExportOptions::DxfCurves::SplinePerCurve)));
+            QCOMPARE(dialog->options().dxfCurves, io::ExportOptions::DxfCurves::SplinePerCurve);
             dialog->accept();
         });
         action("actionExport")->trigger();
@@ -317,6 +322,7 @@ private slots:
         QTimer::singleShot(0, [&] {
             auto* dialog = qobject_cast<app::ExportDialog*>(QApplication::activeModalWidget());
             QVERIFY(dialog && dialog->path().endsWith(QLatin1String(".dxf")));
+            QCOMPARE(dialog->options().dxfCurves, io::ExportOptions::DxfCurves::SplinePerCurve);
             dialog->reject();
         });
         action("actionExport")->trigger();
