@@ -3,6 +3,7 @@ foreach(test
         tst_point_text
         tst_svg_path
         tst_dxf_import
+        tst_dxf_librecad
         tst_export)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::io Qt6::Gui)
 endforeach()
