@@ -16,6 +16,7 @@ add_library(curves_engine STATIC
     curve_measures.cpp
     curve_spec.cpp
     elliptic_arc.cpp
+    fit.cpp
     flatten.cpp
     global_spline.cpp
     kind_comparison.cpp

@@ -19,6 +19,7 @@ foreach(test
         tst_kind_comparison
         tst_curvature_profile
         tst_nurbs
+        tst_fit
         tst_bezier_nodes)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::engine)
 endforeach()
