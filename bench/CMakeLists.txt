@@ -12,6 +12,7 @@ add_executable(curvedesigner_bench
     bench_data.cpp
     bench_engine.cpp
     bench_dense.cpp
+    bench_fit.cpp
     bench_gsl.cpp)
 target_link_libraries(curvedesigner_bench PRIVATE curves::engine benchmark::benchmark curves_warnings)
 if(GSL_FOUND)
@@ -21,6 +22,11 @@ else()
     message(STATUS "GSL not found (Debian: libgsl-dev): the benchmark runs without the gsl comparison")
 endif()
 set_target_properties(curvedesigner_bench PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+
+# our fits against SciPy's FITPACK on the same points: bench/fitpack_compare.py runs it
+add_executable(curvedesigner_fit_compare fit_compare.cpp)
+target_link_libraries(curvedesigner_fit_compare PRIVATE curves::engine curves_warnings)
+set_target_properties(curvedesigner_fit_compare PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
 
 if(BUILD_TESTING)
     # a smoke run, so the benchmark cannot rot: every case at its smallest size, briefly
