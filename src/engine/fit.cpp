@@ -156,7 +156,7 @@ private:
             append(z, error, r);
             return true;
         }
-        split = std::clamp(worst, r.first + 1, r.last - 1);
+        split = std::clamp(smoothedWorst(z, r, u, worst), r.first + 1, r.last - 1);
         return false;
     }
 
@@ -205,6 +205,31 @@ private:
         if (!(alpha1 > least) || !(alpha2 > least) || !std::isfinite(alpha1) || !std::isfinite(alpha2))
             alpha1 = alpha2 = chord / 3.0;  // Wu and Barsky's heuristic
         return {a, a + r.startTangent * alpha1, b + r.endTangent * alpha2, b};
+    }
+
+    // Where the curve strays most, the error averaged over a window: on noisy points the single
+    // worst one is a spike of noise, and splitting there buys little.
+    int smoothedWorst(const CubicBezier& z, const Run& r, const std::vector<double>& u, int worst) const
+    {
+        const int count = r.last - r.first + 1;
+        if (count < 64)
+            return worst;
+        const int half = count / 32;
+        std::vector<double> error(u.size());
+        for (std::size_t k = 0; k < u.size(); ++k)
+            error[k] = (z.point(u[k]) - m_p[at(r.first + int(k))]).norm();
+        double sum = 0, best = -1;
+        int index = worst;
+        for (int k = 0; k < count; ++k) {
+            sum += error[at(k)];
+            if (k >= 2 * half + 1)
+                sum -= error[at(k - 2 * half - 1)];
+            if (k >= 2 * half && sum > best) {
+                best = sum;
+                index = r.first + k - half;
+            }
+        }
+        return index;
     }
 
     std::pair<double, int> maxError(const CubicBezier& z, const Run& r, const std::vector<double>& u) const
@@ -288,7 +313,7 @@ public:
     }
 
     // The curve of `count` control points nearest the points, and its largest deviation.
-    std::pair<CurveSpec, double> fit(int count)
+    std::pair<CurveSpec, double> fit(int count, int rounds)
     {
         CurveSpec spec;
         spec.kind = CurveKind::BSpline;
@@ -299,7 +324,7 @@ public:
         for (std::size_t i = 0; i < m_p.size(); ++i)
             u[i] = m_chord[i] / m_chord.back() * spans;
         double deviation = INFINITY;
-        for (int round = 0; round < 3; ++round) {
+        for (int round = 0; round < rounds; ++round) {
             spec.points = solve(u, count, spans);
             deviation = correct(spec, u, spans);
         }
@@ -321,9 +346,9 @@ private:
 
     std::vector<Vec3> solve(const std::vector<double>& u, int count, int spans) const
     {
-        std::vector<Eigen::Triplet<double>> normal;
+        // the normal equations N^T N P = N^T D, gathered by band (each row couples 4 neighbours)
+        std::vector<double> band(at(count) * 7, 0.0);  // band[7 a + 3 + d]: row a, column a + d (cyclic)
         Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(count, 3);
-        normal.reserve(m_p.size() * 16);
         for (std::size_t i = 0; i < m_p.size(); ++i) {
             int first = 0;
             double b[4];
@@ -332,9 +357,15 @@ private:
                 const int a = (first + r) % count;
                 rhs.row(a) += b[r] * m_p[i].transpose();
                 for (int c = 0; c < 4; ++c)
-                    normal.emplace_back(a, (first + c) % count, b[r] * b[c]);
+                    band[at(7 * a + 3 + c - r)] += b[r] * b[c];
             }
         }
+        std::vector<Eigen::Triplet<double>> normal;
+        normal.reserve(at(count) * 7 + 2);
+        for (int a = 0; a < count; ++a)
+            for (int d = -3; d <= 3; ++d)
+                if (const double v = band[at(7 * a + 3 + d)]; v != 0.0)
+                    normal.emplace_back(a, ((a + d) % count + count) % count, v);
         if (!m_closed) {  // the ends pass through the first and last points: P0 and Pn-1 fixed
             const double big = 1e9 * double(m_p.size());
             normal.emplace_back(0, 0, big);
@@ -501,25 +532,30 @@ FitResult fitBSpline(const std::vector<Vec3>& input, const FitOptions& options)
     if (n < fewest)
         return result;
     const double tolerance = std::max(options.tolerance, 1e-12 * extentOf(p));
-    BSplineFitter fitter(p, options.closed);
-    const int most = n;  // as many control points as points: more cannot help
-    // grow until the tolerance is met, then bisect down to the fewest that meet it
+    // the count is searched on at most 20,000 of the points (every k-th, the ends kept), then
+    // checked, and grown if need be, on all of them
+    const int stride = std::max(1, n / 20000);
+    std::vector<Vec3> subset;
+    for (int i = 0; i < n; i += stride)
+        subset.push_back(p[at(i)]);
+    if (!options.closed && subset.back() != p.back())
+        subset.push_back(p.back());
+    BSplineFitter coarse(subset, options.closed);
+    const int most = int(subset.size());
     int low = fewest - 1, high = fewest;
-    auto best = fitter.fit(high);
-    while (best.second > tolerance && high < most) {
+    while (coarse.fit(high, 1).second > tolerance && high < most) {
         low = high;
         high = std::min(most, high * 2);
-        best = fitter.fit(high);
     }
     while (high - low > 1) {
         const int middle = (low + high) / 2;
-        auto trial = fitter.fit(middle);
-        if (trial.second <= tolerance) {
-            high = middle;
-            best = std::move(trial);
-        } else {
-            low = middle;
-        }
+        (coarse.fit(middle, 1).second <= tolerance ? high : low) = middle;
+    }
+    BSplineFitter full(p, options.closed);
+    auto best = full.fit(high, 3);
+    while (best.second > tolerance && high < n) {
+        high = std::min(n, std::max(high + 1, high + high / 10));
+        best = full.fit(high, 3);
     }
     result.spec = std::move(best.first);
     result.maxDeviation = best.second;
