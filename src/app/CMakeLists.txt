@@ -11,6 +11,7 @@ add_library(curves_app STATIC
     background_work.cpp
     dialogs.cpp
     export_dialog.cpp
+    fit_dialog.cpp
     main_window.cpp
     main_window_files.cpp
     main_window_import.cpp

@@ -150,6 +150,7 @@ private:
     void importPointsDialog();
     void importSvgDialog();
     void importDxfDialog();
+    void fitDialog();
     // An SVG or DXF import: the file dialog, the report when it says more than approximations, the curves.
     void importDrawingDialog(const QString& title, const QString& filter,
                              const std::function<std::variant<io::ImportedDrawing, io::Error>(const QString&, model::Units)>& read);

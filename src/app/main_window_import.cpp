@@ -1,6 +1,7 @@
 // File ▸ Import: points from text, paths and shapes from SVG, entities from DXF, each added as one undo step.
 #include "app/main_window.h"
 
+#include "app/fit_dialog.h"
 #include "app/import_points_dialog.h"
 #include "app/import_report_dialog.h"
 #include "io/dxf_reader.h"
@@ -113,6 +114,27 @@ void MainWindow::importDrawingDialog(const QString& title, const QString& filter
         if (n.kind == io::ImportNote::Kind::Approximated)
             approximated += QStringLiteral("; ") + n.message;
     statusBar()->showMessage(tr("Imported %1 curves from %2").arg(count).arg(fileName) + approximated, 8000);
+}
+
+void MainWindow::fitDialog()
+{
+    const model::CurveId id = m_selection->currentCurve();
+    const model::CurveData* curve = m_document.curve(id);
+    if (!curve) {
+        statusBar()->showMessage(tr("Fit: choose a curve first"), 4000);
+        return;
+    }
+    if (curve->locked) {
+        statusBar()->showMessage(tr("%1 is locked").arg(curve->name), 4000);
+        return;
+    }
+    FitDialog dialog(*curve, model::unitsName(m_document.project().units), this);
+    if (dialog.exec() != QDialog::Accepted || dialog.result().spec.points.empty())
+        return;
+    const engine::FitResult& fit = dialog.result();
+    const std::size_t before = curve->spec.points.size();
+    m_editor.replaceByFit(id, fit.spec, tr("Fit %1: %2 points to %3").arg(curve->name).arg(before).arg(fit.spec.points.size()));
+    statusBar()->showMessage(tr("Fitted %1 control points, largest deviation %2").arg(fit.spec.points.size()).arg(fit.maxDeviation, 0, 'g', 4), 8000);
 }
 
 }  // namespace curves::app

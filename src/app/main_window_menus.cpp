@@ -90,6 +90,7 @@ void MainWindow::connectActions()
     connect(ui.actionImportPoints, &QAction::triggered, this, &MainWindow::importPointsDialog);
     connect(ui.actionImportSvg, &QAction::triggered, this, &MainWindow::importSvgDialog);
     connect(ui.actionImportDxf, &QAction::triggered, this, &MainWindow::importDxfDialog);
+    connect(ui.actionFit, &QAction::triggered, this, &MainWindow::fitDialog);
     connect(ui.actionPrintPreview, &QAction::triggered, this, &MainWindow::printPreview);
     connect(ui.actionPrint, &QAction::triggered, this, &MainWindow::print);
     connect(ui.actionClose, &QAction::triggered, this, [this] {

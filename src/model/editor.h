@@ -86,6 +86,8 @@ public:
     // second goes. False, with `why`, when they cannot join.
     bool joinCurves(CurveId first, CurveId second, QString* why = nullptr);
     std::vector<CurveId> duplicateCurves(const std::vector<CurveId>& ids, const engine::Vec3& offset);
+    // The curve replaced by a fit of it (engine/fit.h): kind, points and nodes, its name and style kept.
+    bool replaceByFit(CurveId id, engine::CurveSpec fitted, const QString& text);
 
     // "Curve 3": the first such name no curve has yet
     [[nodiscard]] QString nextCurveName() const;

@@ -223,4 +223,13 @@ std::vector<CurveId> Editor::duplicateCurves(const std::vector<CurveId>& ids, co
     return made;
 }
 
+bool Editor::replaceByFit(CurveId id, engine::CurveSpec fitted, const QString& text)
+{
+    const CurveData* c = editable(id);
+    if (!c || fitted.points.empty())
+        return false;
+    m_document.undoStack().push(new SetSpecCommand(m_document, id, std::move(fitted), text));
+    return true;
+}
+
 }  // namespace curves::model

@@ -3,11 +3,15 @@
 // line that gives no point listed; the kind chosen there; the curves arrive in one undo step.
 // SVG… (Ctrl+I): the curves at true size in the drawing's units, the report of what was left out
 // shown first (Cancel imports nothing), none when only arcs were approximated. DXF…: the same
-// way, from the File ▸ Import menu.
+// way, from the File ▸ Import menu. Curve ▸ Fit… (Ctrl+Shift+F): a dense curve replaced by few
+// control points within the tolerance, the count and deviation shown first, one undo step.
 
 #include "support/gui_support.h"
 
+#include "engine/analysis.h"
 #include "view/curve_scene.h"
+
+#include <cmath>
 
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -168,6 +172,49 @@ private slots:
         QCOMPARE(line.style.color, QColor(255, 0, 0));
         w->document().undoStack().undo();
         QCOMPARE(w->document().curveCount(), 0);
+        test::closeWindow(w);
+    }
+
+    void fitFromTheCurveMenu()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        std::vector<Vec3> circle;
+        for (int i = 0; i < 2000; ++i)
+            circle.emplace_back(30 * std::cos(i * 2 * M_PI / 2000), 30 * std::sin(i * 2 * M_PI / 2000), 0);
+        model::CurveData dense;
+        dense.name = QStringLiteral("Scan");
+        dense.spec.kind = CurveKind::CatmullRom;
+        dense.spec.closed = true;
+        dense.spec.points = circle;
+        const model::CurveId id = w->editor().addCurve(dense);
+        w->selection().setCurrentCurve(id);
+        const int steps = w->document().undoStack().count();
+        QString bezierSummary, bsplineSummary;
+        test::whenModal([](QWidget* d) { return d->objectName() == QStringLiteral("fitDialog"); },
+                        [&](QWidget* d) {
+                            bezierSummary = d->findChild<QLabel*>(QStringLiteral("fitSummary"))->text();
+                            auto* method = d->findChild<QComboBox*>(QStringLiteral("fitMethod"));
+                            method->setCurrentIndex(method->findData(int(CurveKind::BSpline)));
+                            bsplineSummary = d->findChild<QLabel*>(QStringLiteral("fitSummary"))->text();
+                            d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+                        });
+        QTest::keySequence(w.get(), test::action(*w, "actionFit")->shortcut());
+        QVERIFY2(bezierSummary.contains(QStringLiteral("instead of 2000")), qPrintable(bezierSummary));
+        QVERIFY2(bsplineSummary.contains(QStringLiteral("instead of 2000")), qPrintable(bsplineSummary));
+        const model::CurveData& fitted = *w->document().curve(id);
+        QCOMPARE(fitted.spec.kind, CurveKind::BSpline);
+        QVERIFY(fitted.spec.closed);
+        QVERIFY(fitted.spec.points.size() < 40);
+        QCOMPARE(fitted.name, QStringLiteral("Scan"));
+        QCOMPARE(w->document().undoStack().count(), steps + 1);
+        const double tolerance = 5e-4 * 60 * std::sqrt(2.0);  // the default: 0.05 % of the points' extent
+        const auto* solved = w->document().solved(id);
+        QVERIFY(solved);
+        for (std::size_t i = 0; i < circle.size(); i += 50)
+            QVERIFY(engine::nearestPoint(*solved, circle[i])->distance <= tolerance);
+        w->document().undoStack().undo();
+        QCOMPARE(w->document().curve(id)->spec.points.size(), std::size_t(2000));
         test::closeWindow(w);
     }
 };
