@@ -4,10 +4,14 @@
 #include "io/project_file.h"
 #include "io/point_text.h"
 #include "io/sample_csv.h"
+#include "engine/fit.h"
 #include "io/dxf_reader.h"
 #include "io/svg_reader.h"
 
 #include <QCommandLineParser>
+
+#include <cmath>
+
 #include <QElapsedTimer>
 #include <QLocale>
 #include <QCoreApplication>
@@ -89,7 +93,14 @@ struct Options {
                                      "or a \"curve\" column part curves); needs --output."),
                                   tr("IN")};
     QCommandLineOption output{QStringLiteral("output"), tr("--import: the project file to write."), tr("OUT")};
-    QCommandLineOption kind{QStringLiteral("kind"), tr("--import of points: the kind of the curves (default catmull-rom)."), tr("K")};
+    QCommandLineOption kind{QStringLiteral("kind"),
+                            tr("--import of points: the kind of the curves (default catmull-rom); with --fit, bezier (the "
+                               "default) or bspline."),
+                            tr("K")};
+    QCommandLineOption fit{QStringLiteral("fit"),
+                           tr("--import of points: replace each curve's points by a fitted curve with few control points, "
+                              "within TOLERANCE in the file's units."),
+                           tr("TOLERANCE")};
     QCommandLineOption help{{QStringLiteral("h"), QStringLiteral("help")}, tr("Show this help.")};
     QCommandLineOption version{{QStringLiteral("v"), QStringLiteral("version")}, tr("Show the version.")};
 
@@ -98,7 +109,7 @@ struct Options {
         p.setApplicationDescription(tr("Curve Designer: design spline curves by hand.\n"
                                        "Without options it opens FILE in the designer."));
         p.addOptions({sample, exportTo, page, landscape, fitToPage, dpi, width, curves, controlPoints, view, dxfCurves, dxfTolerance,
-                      importFrom, output, kind,
+                      importFrom, output, kind, fit,
                       help, version});
         p.addPositionalArgument(QStringLiteral("FILE"), tr("A Curve Designer project (.curves)."));
     }
@@ -259,28 +270,47 @@ std::variant<model::Project, io::Error> drawingProject(const QString& in, const 
     return project;
 }
 
-std::variant<model::Project, io::Error> pointsProject(const QString& in, const std::optional<QString>& kindName)
+std::variant<model::Project, io::Error> pointsProject(const QString& in, const std::optional<QString>& kindName,
+                                                      const std::optional<double>& fitTolerance)
 {
-    const QString name = kindName.value_or(QStringLiteral("catmull-rom"));
+    const QString name = kindName.value_or(fitTolerance ? QStringLiteral("bezier") : QStringLiteral("catmull-rom"));
     const auto kind = engine::kindFromName(name.toLower().toStdString());
     if (!kind)
         return io::Error{{}, tr("--kind"), tr("unknown kind \"%1\"").arg(name)};
-    auto imported = io::importPointsFile(in, *kind);
+    if (fitTolerance && *kind != engine::CurveKind::Bezier && *kind != engine::CurveKind::BSpline)
+        return io::Error{{}, tr("--kind"), tr("--fit makes bezier or b-spline curves, not %1").arg(name)};
+    auto imported = io::importPointsFile(in, fitTolerance ? engine::CurveKind::CatmullRom : *kind);
     if (auto* e = std::get_if<io::Error>(&imported))
         return std::move(*e);
     model::Project project;
     project.curves = std::get<std::vector<model::CurveData>>(std::move(imported));
+    if (fitTolerance)
+        for (model::CurveData& c : project.curves) {
+            engine::FitOptions options;
+            options.tolerance = *fitTolerance;
+            options.closed = c.spec.closed;
+            engine::FitResult fit = *kind == engine::CurveKind::Bezier ? engine::fitBezier(c.spec.points, options)
+                                                                       : engine::fitBSpline(c.spec.points, options);
+            if (fit.spec.points.empty())
+                return io::Error{in, c.name, tr("too few points to fit")};
+            c.spec = std::move(fit.spec);
+        }
     return project;
 }
 
-int importFile(const QString& in, const QString& out, const std::optional<QString>& kindName, QIODevice& err, Progress& progress)
+int importFile(const QString& in, const QString& out, const std::optional<QString>& kindName, const std::optional<double>& fit,
+               QIODevice& err, Progress& progress)
 {
     if (!out.endsWith(QLatin1String(".curves"))) {
         say(err, tr("--output: expected a project file ending in .curves, got \"%1\"").arg(out));
         return InvalidInput;
     }
     progress.stage(tr("reading %1").arg(QFileInfo(in).fileName()));
-    auto imported = isDrawingFile(in) ? drawingProject(in, kindName, err) : pointsProject(in, kindName);
+    if (fit && isDrawingFile(in)) {
+        say(err, tr("--fit: fits the points of a points file; the curves of an SVG or DXF file are already few"));
+        return InvalidInput;
+    }
+    auto imported = isDrawingFile(in) ? drawingProject(in, kindName, err) : pointsProject(in, kindName, fit);
     progress.end();
     if (const auto* e = std::get_if<io::Error>(&imported)) {
         say(err, e->text());
@@ -353,8 +383,17 @@ int runCli(const QStringList& arguments, QIODevice& out, QIODevice& err, bool sh
             say(err, tr("--import IN needs --output OUT.curves, and no other file or action"));
             return InvalidInput;
         }
+        std::optional<double> fit;
+        if (parser.isSet(options.fit)) {
+            bool ok = false;
+            fit = parser.value(options.fit).toDouble(&ok);
+            if (!ok || !(*fit > 0) || !std::isfinite(*fit)) {
+                say(err, tr("--fit: expected a tolerance above 0, got \"%1\"").arg(parser.value(options.fit)));
+                return InvalidInput;
+            }
+        }
         return importFile(parser.value(options.importFrom), parser.value(options.output),
-                          parser.isSet(options.kind) ? std::optional(parser.value(options.kind)) : std::nullopt, err, progress);
+                          parser.isSet(options.kind) ? std::optional(parser.value(options.kind)) : std::nullopt, fit, err, progress);
     }
     const bool sampling = parser.isSet(options.sample), exporting = parser.isSet(options.exportTo);
     if (sampling && exporting) {

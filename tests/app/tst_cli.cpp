@@ -298,6 +298,34 @@ private slots:
         QVERIFY(!QFile::exists(none));
     }
 
+    // --import --fit: a dense points file becomes few control points within the tolerance.
+    void importFitsDensePoints()
+    {
+        QFile f(dir.filePath(QStringLiteral("scan.csv")));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        for (int i = 0; i <= 5000; ++i)
+            f.write(QByteArray::number(i * 0.02, 'g', 17) + ',' + QByteArray::number(10 * std::sin(i * 0.02 * 0.1), 'g', 17) + '\n');
+        f.close();
+        for (const char* kind : {"bezier", "bspline"}) {
+            const QString out = dir.filePath(QStringLiteral("scan-%1.curves").arg(QLatin1String(kind)));
+            const Run r = run({QStringLiteral("--import"), f.fileName(), QStringLiteral("--fit"), QStringLiteral("0.01"), QStringLiteral("--kind"),
+                               QLatin1String(kind), QStringLiteral("--output"), out});
+            QVERIFY2(r.exitCode == 0, r.err.constData());
+            const model::Project p = std::get<io::LoadedProject>(io::loadProject(out)).project;
+            QCOMPARE(p.curves.size(), std::size_t(1));
+            QCOMPARE(p.curves[0].spec.kind, QLatin1String(kind) == QLatin1String("bezier") ? CurveKind::Bezier : CurveKind::BSpline);
+            QVERIFY2(p.curves[0].spec.points.size() < 100, qPrintable(QString::number(p.curves[0].spec.points.size())));
+        }
+        Run r = run({QStringLiteral("--import"), f.fileName(), QStringLiteral("--fit"), QStringLiteral("-1"), QStringLiteral("--output"), dir.filePath(QStringLiteral("x.curves"))});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY(r.err.contains("--fit: expected a tolerance above 0"));
+        r = run({QStringLiteral("--import"), f.fileName(), QStringLiteral("--fit"), QStringLiteral("0.1"), QStringLiteral("--kind"), QStringLiteral("natural"),
+                 QStringLiteral("--output"), dir.filePath(QStringLiteral("x.curves"))});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY(r.err.contains("--fit makes bezier or b-spline curves"));
+        QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("x.curves"))));
+    }
+
     // --import of a DXF file: its entities in its $INSUNITS; our own DXF export imports back.
     void importMakesAProjectOfADxf()
     {
