@@ -24,6 +24,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QScopeGuard>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QMessageBox>
@@ -298,11 +299,13 @@ private slots:
         open(QStringLiteral("bezier-outline.curves"));
         QTemporaryDir dir;
         const QString target = dir.filePath(QStringLiteral("leaf.dxf"));
+        QSettings().remove(QStringLiteral("export/dxfCurves"));  // the default, whatever a run before chose
         bool seen = false;
         QTimer::singleShot(0, [&] {
             auto* dialog = qobject_cast<app::ExportDialog*>(QApplication::activeModalWidget());
             if (!dialog)
                 return;
+            const auto close = qScopeGuard([dialog] { dialog->accept(); });  // even when a check fails
             seen = true;
             dialog->setPath(target);
             QCOMPARE(dialog->options().curves, io::ExportOptions::Curves::Visible);
@@ -311,7 +314,6 @@ private slots:
             QVERIFY(how && how->isVisibleTo(dialog));
             how->setCurrentIndex(how->findData(int(io::ExportOptions::DxfCurves::SplinePerCurve)));
             QCOMPARE(dialog->options().dxfCurves, io::ExportOptions::DxfCurves::SplinePerCurve);
-            dialog->accept();
         });
         action("actionExport")->trigger();
         QVERIFY(seen);
