@@ -34,3 +34,7 @@ session judging chapter-catmull-rom 'wait 2' 'key k' 'key ctrl+shift+g' 'wait 1'
 # Bézier node types (a diamond at each corner, a square at the smooth node, a square with a dot
 # at the symmetric one) and the Transform tool (T) turning the heart by its knob
 session transform-tool bezier-nodes 'wait 2' 'key t' 'wait 1' 'press 635 132 725 165' 'wait 1'
+# File ▸ Import ▸ SVG… (Ctrl+I) of the Inkscape-written test page into a new drawing: the report
+# (its text is left out) answered with Import, the shapes at true size in millimetres
+session import-svg bezier-outline 'wait 2' 'key ctrl+n' 'wait 1' 'key ctrl+i' 'wait 2' 'window Import SVG' \
+    "type $PWD/tests/data/svg/inkscape/a4-inkscape.svg" 'key Return' 'wait 2' 'window Import a4' 'key Return' 'wait 2' 'window main' 'wait 1'
