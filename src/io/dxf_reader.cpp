@@ -5,7 +5,6 @@
 #include "io/dxf_collector.h"
 
 #include <QCoreApplication>
-#include <QFile>
 #include <QFileInfo>
 #include <QHash>
 #include <QRegularExpression>
@@ -500,13 +499,10 @@ std::variant<ImportedDrawing, Error> readDxf(const QByteArray& data, const QStri
 
 std::variant<ImportedDrawing, Error> importDxfFile(const QString& path, const DxfReadOptions& options)
 {
-    const QString source = QFileInfo(path).fileName();
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return Error{source, {}, tr("cannot open: %1").arg(file.errorString())};
-    if (file.size() > maxDxfFileBytes)
-        return Error{source, {}, tr("%L1 bytes is over the limit of %L2 bytes for a DXF file").arg(file.size()).arg(maxDxfFileBytes)};
-    return readDxf(file.readAll(), source, options);
+    auto bytes = importedBytes(path, maxDxfFileBytes, tr("a DXF file"));
+    if (auto* e = std::get_if<Error>(&bytes))
+        return std::move(*e);
+    return readDxf(std::get<QByteArray>(bytes), QFileInfo(path).fileName(), options);
 }
 
 }  // namespace curves::io

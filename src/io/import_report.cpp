@@ -3,6 +3,8 @@
 #include "io/project_reader.h"
 
 #include <QCoreApplication>
+#include <QFile>
+#include <QFileInfo>
 
 namespace curves::io {
 
@@ -33,6 +35,18 @@ std::optional<Error> keepWithinProjectLimits(ImportedDrawing& imported, const QS
         imported.notes.push_back({ImportNote::Kind::Skipped, {},
                                   tr("names longer than %1 characters are cut to that length (curves: %2)").arg(maxNameLength).arg(long_)});
     return std::nullopt;
+}
+
+std::variant<QByteArray, Error> importedBytes(const QString& path, qint64 limit, const QString& kind)
+{
+    const auto tr = [](const char* text) { return QCoreApplication::translate("ImportLimits", text); };
+    const QString source = QFileInfo(path).fileName();
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return Error{source, {}, tr("cannot open: %1").arg(file.errorString())};
+    if (file.size() > limit)
+        return Error{source, {}, tr("%L1 bytes is over the limit of %L2 bytes for %3").arg(file.size()).arg(limit).arg(kind)};
+    return file.readAll();
 }
 
 }  // namespace curves::io

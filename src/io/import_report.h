@@ -5,9 +5,11 @@
 #include "io/io_error.h"
 #include "model/project.h"
 
+#include <QByteArray>
 #include <QString>
 
 #include <optional>
+#include <variant>
 #include <vector>
 
 namespace curves::io {
@@ -45,5 +47,10 @@ struct ImportedDrawing {
 // drawn at it and names cut to its length (each said in a note); more curves than a project may
 // have is an error.
 [[nodiscard]] std::optional<Error> keepWithinProjectLimits(ImportedDrawing& imported, const QString& source);
+
+// The bytes of a file to import, refused when it cannot be opened or is over `limit` bytes
+// ("... over the limit of N bytes for an SVG file", `kind` naming it). The error's source is the
+// file's name.
+[[nodiscard]] std::variant<QByteArray, Error> importedBytes(const QString& path, qint64 limit, const QString& kind);
 
 }  // namespace curves::io

@@ -5,7 +5,6 @@
 #include "io/svg_values.h"
 
 #include <QCoreApplication>
-#include <QFile>
 #include <QFileInfo>
 #include <QHash>
 #include <QXmlStreamReader>
@@ -515,13 +514,10 @@ std::variant<ImportedDrawing, Error> readSvg(const QByteArray& data, const QStri
 
 std::variant<ImportedDrawing, Error> importSvgFile(const QString& path, const SvgReadOptions& options)
 {
-    const QString source = QFileInfo(path).fileName();
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return Error{source, {}, tr("cannot open: %1").arg(file.errorString())};
-    if (file.size() > maxSvgFileBytes)
-        return Error{source, {}, tr("%L1 bytes is over the limit of %L2 bytes for an SVG file").arg(file.size()).arg(maxSvgFileBytes)};
-    return readSvg(file.readAll(), source, options);
+    auto bytes = importedBytes(path, maxSvgFileBytes, tr("an SVG file"));
+    if (auto* e = std::get_if<Error>(&bytes))
+        return std::move(*e);
+    return readSvg(std::get<QByteArray>(bytes), QFileInfo(path).fileName(), options);
 }
 
 }  // namespace curves::io

@@ -9,6 +9,8 @@
 #include "io/exporter.h"
 #include "io/project_file.h"
 
+#include "support/import_support.h"
+
 #include <QDir>
 #include <QTest>
 
@@ -17,6 +19,8 @@
 
 using namespace curves;
 using engine::Vec3;
+using test::named;
+using test::noteContaining;
 
 namespace {
 
@@ -39,22 +43,6 @@ QString error(const QByteArray& dxf, qint64 pointLimit = 10'000'000)
     auto r = io::readDxf(dxf, QStringLiteral("bad.dxf"), options);
     const auto* e = std::get_if<io::Error>(&r);
     return e ? e->text() : QString();
-}
-
-const model::CurveData* named(const io::ImportedDrawing& d, const QString& name)
-{
-    for (const model::CurveData& c : d.curves)
-        if (c.name == name)
-            return &c;
-    return nullptr;
-}
-
-const io::ImportNote* noteContaining(const io::ImportedDrawing& d, const QString& text)
-{
-    for (const io::ImportNote& n : d.notes)
-        if (n.text().contains(text))
-            return &n;
-    return nullptr;
 }
 
 // The cubic pieces a curve draws.

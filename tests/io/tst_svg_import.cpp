@@ -10,6 +10,8 @@
 #include "io/svg_reader.h"
 #include "io/svg_values.h"
 
+#include "support/import_support.h"
+
 #include <QBuffer>
 #include <QDir>
 #include <QGuiApplication>
@@ -22,6 +24,8 @@
 
 using namespace curves;
 using engine::Vec3;
+using test::named;
+using test::noteContaining;
 
 namespace {
 
@@ -50,22 +54,6 @@ QString error(const QByteArray& svg, qint64 pointLimit = 10'000'000, qint64 inst
     auto r = io::readSvg(svg, QStringLiteral("bad.svg"), options);
     const auto* e = std::get_if<io::Error>(&r);
     return e ? e->text() : QString();
-}
-
-const model::CurveData* named(const io::ImportedDrawing& d, const QString& name)
-{
-    for (const model::CurveData& c : d.curves)
-        if (c.name == name)
-            return &c;
-    return nullptr;
-}
-
-const io::ImportNote* noteContaining(const io::ImportedDrawing& d, const QString& text)
-{
-    for (const io::ImportNote& n : d.notes)
-        if (n.text().contains(text))
-            return &n;
-    return nullptr;
 }
 
 double maxDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b)
