@@ -60,7 +60,7 @@ public:
             if ((point(j) - point(i)).norm() >= m_window)
                 break;
         }
-        return j;
+        return wrap(j);
     }
     // The direction of travel through i.
     [[nodiscard]] Vec3 through(int i, int limit) const

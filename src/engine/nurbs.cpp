@@ -57,7 +57,7 @@ Homogeneous blossom(const std::vector<Homogeneous>& P, const std::vector<double>
 std::vector<Homogeneous> spanBezier(const std::vector<Homogeneous>& P, const std::vector<double>& U, int p, int k)
 {
     std::vector<Homogeneous> q(at(p + 1));
-    double t[maxDegree];
+    double t[maxDegree] = {};
     for (int j = 0; j <= p; ++j) {
         for (int i = 0; i < p; ++i)
             t[i] = i < p - j ? U[at(k)] : U[at(k + 1)];
@@ -169,8 +169,14 @@ Vec3 nurbsPoint(const Nurbs& c, double u)
         ++k;
     while (k > p && !(c.knots[at(k)] < c.knots[at(k + 1)]))
         --k;  // u at the end: the last span that is not empty
-    const std::vector<Homogeneous> h = homogeneous(c);
-    double t[maxDegree];
+    // only the span's p + 1 control points, placed where blossom() reads them
+    const bool weighted = rational(c);
+    std::vector<Homogeneous> h(at(k + 1));
+    for (int i = k - p; i <= k; ++i) {
+        const double w = weighted ? c.weights[at(i)] : 1.0;
+        h[at(i)] = Homogeneous(c.points[at(i)].x() * w, c.points[at(i)].y() * w, c.points[at(i)].z() * w, w);
+    }
+    double t[maxDegree] = {};
     std::fill(t, t + p, u);
     return cartesian(blossom(h, c.knots, p, k, t));
 }

@@ -69,7 +69,7 @@ private slots:
         QCOMPARE(fit.spec.kind, bspline ? CurveKind::BSpline : CurveKind::Bezier);
         QCOMPARE(fit.spec.closed, closed);
         QVERIFY2(fit.maxDeviation <= options.tolerance, qPrintable(QString::number(fit.maxDeviation)));
-        const double measured = farthest(fit.spec, points, 7);
+        const double measured = farthest(fit.spec, points, 23);
         QVERIFY2(measured <= options.tolerance, qPrintable(QStringLiteral("%1 > %2").arg(measured).arg(options.tolerance)));
         qInfo("%s: %zu control points, deviation %g", bspline ? "B-spline" : "Bezier", fit.spec.points.size(), fit.maxDeviation);
         QVERIFY2(fit.spec.points.size() < points.size() / 40, qPrintable(QString::number(fit.spec.points.size())));

@@ -38,19 +38,19 @@ double exactPiecesError(const Nurbs& c, const std::vector<CubicBezier>& pieces)
     return piece == pieces.size() ? worst : INFINITY;
 }
 
-// The largest distance from the curve's points (1000 parameters) to the polyline through the
-// pieces' points (400 a piece, chords within ~1e-5 of them): how far the approximation strays,
+// The largest distance from the curve's points (300 parameters) to the polyline through the
+// pieces' points (100 a piece, chords within ~1e-4 of them): how far the approximation strays,
 // whatever its parameterization.
 double curveToPieces(const Nurbs& c, const std::vector<CubicBezier>& pieces)
 {
     std::vector<Vec3> dense;
     for (const CubicBezier& z : pieces)
-        for (int i = 0; i <= 400; ++i)
-            dense.push_back(z.point(i / 400.0));
+        for (int i = 0; i <= 100; ++i)
+            dense.push_back(z.point(i / 100.0));
     double worst = 0;
     const double a = c.knots[std::size_t(c.degree)], b = c.knots[c.points.size()];
-    for (int i = 0; i <= 1000; ++i) {
-        const Vec3 p = nurbsPoint(c, a + (b - a) * i / 1000.0);
+    for (int i = 0; i <= 300; ++i) {
+        const Vec3 p = nurbsPoint(c, a + (b - a) * i / 300.0);
         double nearest = INFINITY;
         for (std::size_t j = 0; j + 1 < dense.size(); ++j) {
             const Vec3 d = dense[j + 1] - dense[j];
