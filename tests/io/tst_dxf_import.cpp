@@ -9,6 +9,7 @@
 #include "io/exporter.h"
 #include "io/project_file.h"
 
+#include "support/bad_files.h"
 #include "support/import_support.h"
 
 #include <QDir>
@@ -263,6 +264,8 @@ private slots:
         QVERIFY(std::get<io::Error>(missing).text().startsWith(QStringLiteral("no-such-file.dxf: cannot open")));
     }
 
+    void corpusOfBadFiles();
+
     void aciPalette()
     {
         QCOMPARE(io::aciColor(1), QColor(255, 0, 0));
@@ -273,6 +276,23 @@ private slots:
         QCOMPARE(io::aciColor(255), QColor(255, 255, 255));
     }
 };
+
+// Every file of the bad-dxf corpus gives the message expected.tsv names: the refusal, or the first
+// part it has wrong (what --import stops with).
+void TestDxfImport::corpusOfBadFiles()
+{
+    const auto cases = test::badFiles(QStringLiteral("bad-dxf"));
+    QVERIFY(cases.size() >= 7);
+    for (const auto& [file, expected] : cases) {
+        auto r = io::importDxfFile(QStringLiteral(CURVES_TEST_DATA "/bad-dxf/") + file);
+        QString message;
+        if (const auto* e = std::get_if<io::Error>(&r))
+            message = e->location.isEmpty() ? e->message : e->location + QStringLiteral(": ") + e->message;
+        else if (const io::ImportNote* n = std::get<io::ImportedDrawing>(r).firstError())
+            message = n->text();
+        QVERIFY2(message == expected, qPrintable(file + QStringLiteral(": ") + message));
+    }
+}
 
 QTEST_GUILESS_MAIN(TestDxfImport)
 #include "tst_dxf_import.moc"

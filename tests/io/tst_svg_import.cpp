@@ -10,6 +10,7 @@
 #include "io/svg_reader.h"
 #include "io/svg_values.h"
 
+#include "support/bad_files.h"
 #include "support/import_support.h"
 
 #include <QBuffer>
@@ -111,6 +112,7 @@ private slots:
     void qtSvgGeneratorOutputReads();
     void notesNameThePlace();
     void badDocumentsAreRefused();
+    void corpusOfBadFiles();
 };
 
 void TestSvgImport::ourExportsReadBackExactly()
@@ -486,6 +488,23 @@ void TestSvgImport::badDocumentsAreRefused()
     const QString missing = QDir::temp().filePath(QStringLiteral("no-such-file.svg"));
     auto r = io::importSvgFile(missing);
     QVERIFY(std::get<io::Error>(r).text().startsWith(QStringLiteral("no-such-file.svg: cannot open")));
+}
+
+// Every file of the bad-svg corpus gives the message expected.tsv names: the refusal, or the first
+// part it has wrong (what --import stops with).
+void TestSvgImport::corpusOfBadFiles()
+{
+    const auto cases = test::badFiles(QStringLiteral("bad-svg"));
+    QVERIFY(cases.size() >= 7);
+    for (const auto& [file, expected] : cases) {
+        auto r = io::importSvgFile(QStringLiteral(CURVES_TEST_DATA "/bad-svg/") + file);
+        QString message;
+        if (const auto* e = std::get_if<io::Error>(&r))
+            message = e->location.isEmpty() ? e->message : e->location + QStringLiteral(": ") + e->message;
+        else if (const io::ImportNote* n = std::get<io::ImportedDrawing>(r).firstError())
+            message = n->text();
+        QVERIFY2(message == expected, qPrintable(file + QStringLiteral(": ") + message));
+    }
 }
 
 QTEST_MAIN(TestSvgImport)

@@ -8,11 +8,12 @@
 
 namespace curves::test {
 
-// (file name, message after "FILE: ") from tests/data/bad/expected.tsv
-inline QList<QPair<QString, QString>> badFiles()
+// (file name, message after "FILE: ") from tests/data/<corpus>/expected.tsv: bad project files
+// by default, bad-points, bad-svg, bad-dxf for the importers
+inline QList<QPair<QString, QString>> badFiles(const QString& corpus = QStringLiteral("bad"))
 {
     QList<QPair<QString, QString>> cases;
-    QFile f(QStringLiteral(CURVES_TEST_DATA "/bad/expected.tsv"));
+    QFile f(QStringLiteral(CURVES_TEST_DATA "/") + corpus + QStringLiteral("/expected.tsv"));
     if (!f.open(QIODevice::ReadOnly | QIODevice::Text))
         return cases;
     for (const QByteArray& line : f.readAll().split('\n')) {
