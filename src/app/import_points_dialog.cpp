@@ -1,11 +1,14 @@
 #include "app/import_points_dialog.h"
 
+#include "engine/fit.h"
+
 #include "engine/curve_kind.h"
 #include "model/kind_names.h"
 
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -114,6 +117,18 @@ ImportPointsDialog::ImportPointsDialog(QString text, const QString& fileName, mo
     m_kind->setCurrentIndex(m_kind->findData(int(engine::CurveKind::CatmullRom)));
     m_closed = new QCheckBox(tr("Closed"), this);
     m_closed->setObjectName(QStringLiteral("closed"));
+    m_fit = new QCheckBox(tr("Fit within"), this);
+    m_fit->setObjectName(QStringLiteral("fitOnImport"));
+    m_fit->setToolTip(tr("Replace each curve's points by few control points within the tolerance: a Bézier curve with "
+                         "corners, or a B-spline when that is the kind chosen (Curve ▸ Fit… does it later)"));
+    m_fitTolerance = new QDoubleSpinBox(this);
+    m_fitTolerance->setObjectName(QStringLiteral("fitTolerance"));
+    m_fitTolerance->setDecimals(6);
+    m_fitTolerance->setRange(1e-6, 1e6);
+    m_fitTolerance->setValue(0.01);
+    m_fitTolerance->setSuffix(QLatin1Char(' ') + model::unitsName(drawingUnits));
+    m_fitTolerance->setEnabled(false);
+    connect(m_fit, &QCheckBox::toggled, m_fitTolerance, &QWidget::setEnabled);
     m_preview = new QTableWidget(this);
     m_preview->setObjectName(QStringLiteral("previewTable"));
     m_preview->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -136,6 +151,10 @@ ImportPointsDialog::ImportPointsDialog(QString text, const QString& fileName, mo
     form->addRow(tr("Numbers in"), m_units);
     form->addRow(tr("Kind"), m_kind);
     form->addRow(QString(), m_closed);
+    auto* fitRow = new QHBoxLayout;
+    fitRow->addWidget(m_fit);
+    fitRow->addWidget(m_fitTolerance, 1);
+    form->addRow(QString(), fitRow);
     auto* top = new QHBoxLayout;
     top->addLayout(form);
     top->addWidget(m_drawing, 1);
@@ -225,7 +244,9 @@ void ImportPointsDialog::reread()
 
 std::vector<model::CurveData> ImportPointsDialog::curves() const
 {
-    const auto kind = engine::CurveKind(m_kind->currentData().toInt());
+    const auto chosen = engine::CurveKind(m_kind->currentData().toInt());
+    const bool fitting = m_fit->isChecked();
+    const auto kind = fitting ? engine::CurveKind::CatmullRom : chosen;  // the points themselves, to be fitted
     std::vector<model::CurveData> out = io::curvesFromPoints(m_points, kind);
     const double scale = model::millimetresPerUnit(model::Units(m_units->currentData().toInt())) / model::millimetresPerUnit(m_drawingUnits);
     for (model::CurveData& c : out) {
@@ -235,6 +256,15 @@ std::vector<model::CurveData> ImportPointsDialog::curves() const
                 p *= scale;
             for (engine::Vec3& m : c.spec.tangents)
                 m *= scale;
+        }
+        if (fitting) {
+            engine::FitOptions options;
+            options.tolerance = m_fitTolerance->value();
+            options.closed = m_closed->isChecked();
+            engine::FitResult fit = chosen == engine::CurveKind::BSpline ? engine::fitBSpline(c.spec.points, options)
+                                                                         : engine::fitBezier(c.spec.points, options);
+            if (!fit.spec.points.empty())
+                c.spec = std::move(fit.spec);
         }
     }
     return out;

@@ -12,6 +12,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
 class QPlainTextEdit;
 class QTableWidget;
@@ -47,6 +48,8 @@ private:
     QComboBox* m_units;
     QComboBox* m_kind;
     QCheckBox* m_closed;
+    QCheckBox* m_fit;
+    QDoubleSpinBox* m_fitTolerance;
     QTableWidget* m_preview;
     PointsPreview* m_drawing;
     QLabel* m_summary;

@@ -13,6 +13,8 @@
 
 #include <cmath>
 
+#include <QCheckBox>
+#include <QDoubleSpinBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFileDialog>
@@ -68,6 +70,7 @@ private slots:
         QCOMPARE(w->document().curveCount(), 2);
         QCOMPARE(w->document().undoStack().count(), steps + 1);
         const model::CurveData& first = w->document().curveAt(0);
+        QVERIFY(first.spec.kind != CurveKind::Bezier);
         QCOMPARE(first.spec.kind, CurveKind::Natural);
         QCOMPARE(first.spec.points, (std::vector{Vec3(0, 0, 0), Vec3(10.5, 4, 0), Vec3(20, -1, 0)}));
         QCOMPARE(w->document().curveAt(1).spec.points.size(), std::size_t(3));
@@ -75,6 +78,45 @@ private slots:
         QCOMPARE(w->selection().currentCurve(), first.id);
         w->document().undoStack().undo();
         QCOMPARE(w->document().curveCount(), 0);
+        test::closeWindow(w);
+    }
+
+    void pointsFittedAtImport()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("scan.csv"));
+        {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            for (int i = 0; i < 3000; ++i)
+                f.write(QByteArray::number(20 * std::cos(i * 2 * M_PI / 3000), 'g', 17) + ',' +
+                        QByteArray::number(20 * std::sin(i * 2 * M_PI / 3000), 'g', 17) + '\n');
+        }
+        test::whenModal([](QWidget* d) { return qobject_cast<QFileDialog*>(d) != nullptr; },
+                        [path](QWidget* d) {
+                            auto* files = static_cast<QFileDialog*>(d);
+                            files->selectFile(path);
+                            QMetaObject::invokeMethod(files, "accept");
+                        });
+        test::whenModal([](QWidget* d) { return d->objectName() == QStringLiteral("importPointsDialog"); },
+                        [&](QWidget* d) {
+                            d->findChild<QCheckBox*>(QStringLiteral("closed"))->setChecked(true);
+                            d->findChild<QCheckBox*>(QStringLiteral("fitOnImport"))->setChecked(true);
+                            d->findChild<QDoubleSpinBox*>(QStringLiteral("fitTolerance"))->setValue(0.005);
+                            d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+                        });
+        test::action(*w, "actionImportPoints")->trigger();
+        QCOMPARE(w->document().curveCount(), 1);
+        const model::CurveData& circle = w->document().curveAt(0);
+        QCOMPARE(circle.spec.kind, CurveKind::Bezier);
+        QVERIFY(circle.spec.closed);
+        QVERIFY2(circle.spec.points.size() < 60, qPrintable(QString::number(circle.spec.points.size())));
+        const auto* solved = w->document().solved(circle.id);
+        QVERIFY(solved);
+        for (int i = 0; i < 24; ++i)
+            QVERIFY(std::abs(solved->point(i % solved->segmentCount(), 0.37).norm() - 20) < 0.006);
         test::closeWindow(w);
     }
 
