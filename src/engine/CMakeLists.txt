@@ -16,7 +16,8 @@ add_library(curves_engine STATIC
     curve_measures.cpp
     curve_spec.cpp
     elliptic_arc.cpp
-    fit.cpp
+    fit_bezier.cpp
+    fit_bspline.cpp
     flatten.cpp
     global_spline.cpp
     kind_comparison.cpp
