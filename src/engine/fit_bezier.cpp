@@ -75,7 +75,8 @@ struct Run {
 
 class BezierFitter {
 public:
-    BezierFitter(const std::vector<Vec3>& points, double tolerance) : m_p(points), m_tolerance(tolerance) {}
+    // `runEnd`: the index of the curve's open end (its last piece ends there, not at a node), or -1 when closed
+    BezierFitter(const std::vector<Vec3>& points, double tolerance, int runEnd) : m_p(points), m_tolerance(tolerance), m_runEnd(runEnd) {}
 
     // The pieces of one run, appended in order; a smooth node at each split.
     void fit(const Run& run)
@@ -234,9 +235,7 @@ private:
 
     const std::vector<Vec3>& m_p;
     double m_tolerance;
-
-public:
-    int m_runEnd = -1;  // the last index of all: the curve's open end
+    int m_runEnd;
 };
 
 }  // namespace
@@ -305,8 +304,7 @@ FitResult fitBezier(const std::vector<Vec3>& input, const FitOptions& options)
             axis = -axis;
         return axis;
     };
-    BezierFitter fitter(unrolled, tolerance);
-    fitter.m_runEnd = options.closed && corners.empty() ? -1 : int(unrolled.size()) - 1;
+    BezierFitter fitter(unrolled, tolerance, options.closed && corners.empty() ? -1 : int(unrolled.size()) - 1);
     for (std::size_t r = 0; r + 1 < breaks.size(); ++r) {
         const int first = breaks[r], last = breaks[r + 1];
         const int a = (first + start) % n;
