@@ -14,26 +14,6 @@ namespace curves::io::dxf {
 
 namespace {
 
-// The arbitrary axis algorithm (DXF reference, "Object Coordinate Systems"): the x and y axes
-// of the plane whose normal is the extrusion direction. Exactly the world axes for (0, 0, 1).
-struct Ocs {
-    Vec3 x = Vec3::UnitX(), y = Vec3::UnitY(), z = Vec3::UnitZ();
-    bool world = true;
-
-    explicit Ocs(const Vec3& normal)
-    {
-        const double length = normal.norm();
-        if (!(length > 0) || !std::isfinite(length) || normal == Vec3::UnitZ())
-            return;
-        world = false;
-        z = normal / length;
-        x = (std::abs(z.x()) < 1.0 / 64 && std::abs(z.y()) < 1.0 / 64 ? Vec3::UnitY().cross(z) : Vec3::UnitZ().cross(z)).normalized();
-        y = z.cross(x).normalized();
-    }
-    [[nodiscard]] Vec3 point(const Vec3& p) const { return world ? p : Vec3(p.x() * x + p.y() * y + p.z() * z); }
-    [[nodiscard]] Vec3 vector(const Vec3& v) const { return point(v); }
-};
-
 engine::CubicBezier straight(const Vec3& a, const Vec3& b)
 {
     return {a, a + (b - a) / 3.0, a + 2.0 * (b - a) / 3.0, b};
@@ -55,19 +35,18 @@ Part bulgeSegment(const Vec3& from, const Vec3& to, double bulge)
     return ArcPart{{Vec3(centre.x(), centre.y(), from.z()), Vec3(r, 0, 0), Vec3(0, r, 0), start, 4.0 * std::atan(bulge)}, from, to};
 }
 
-Vec3 mappedPart(const Ocs& ocs, Part& part)
+void mapPart(const engine::AffineMap& ocs, Part& part)
 {
     if (auto* z = std::get_if<engine::CubicBezier>(&part)) {
-        *z = {ocs.point(z->p0), ocs.point(z->c1), ocs.point(z->c2), ocs.point(z->p3)};
-        return z->p3;
+        *z = {ocs(z->p0), ocs(z->c1), ocs(z->c2), ocs(z->p3)};
+        return;
     }
     auto& a = std::get<ArcPart>(part);
-    a.arc.centre = ocs.point(a.arc.centre);
-    a.arc.u = ocs.vector(a.arc.u);
-    a.arc.v = ocs.vector(a.arc.v);
-    a.from = ocs.point(a.from);
-    a.to = ocs.point(a.to);
-    return a.to;
+    a.arc.centre = ocs(a.arc.centre);
+    a.arc.u = ocs.linear * a.arc.u;
+    a.arc.v = ocs.linear * a.arc.v;
+    a.from = ocs(a.from);
+    a.to = ocs(a.to);
 }
 
 double radians(double degrees)
@@ -306,14 +285,14 @@ private:
         m_shape = Shape();
         m_shape.info = info(type);
         m_current = &m_shape;
-        m_ocs = Ocs(extrusion());
+        m_ocs = ocsMap(extrusion());
         return m_current;
     }
 
     void placeInOcs(Shape& s)
     {
         for (Part& p : s.parts)
-            mappedPart(m_ocs, p);
+            mapPart(m_ocs, p);
     }
 
     void skip(const char* type)
@@ -386,7 +365,7 @@ private:
     std::optional<std::string> m_blockName;
     Shape m_shape;
     Shape* m_current = nullptr;
-    Ocs m_ocs{Vec3::UnitZ()};
+    engine::AffineMap m_ocs;
     bool m_polyline = false, m_polylineClosed = false, m_polyline3d = false;
     double m_elevation = 0.0;
     std::vector<Vertex> m_vertices;
@@ -397,6 +376,20 @@ private:
 };
 
 }  // namespace
+
+engine::AffineMap ocsMap(const Vec3& normal)
+{
+    engine::AffineMap m;
+    const double length = normal.norm();
+    if (!(length > 0) || !std::isfinite(length) || normal == Vec3::UnitZ())
+        return m;
+    const Vec3 z = normal / length;
+    const Vec3 x = (std::abs(z.x()) < 1.0 / 64 && std::abs(z.y()) < 1.0 / 64 ? Vec3::UnitY().cross(z) : Vec3::UnitZ().cross(z)).normalized();
+    m.linear.col(0) = x;
+    m.linear.col(1) = z.cross(x).normalized();
+    m.linear.col(2) = z;
+    return m;
+}
 
 std::string describe(const EntityInfo& info)
 {

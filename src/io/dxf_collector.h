@@ -3,6 +3,7 @@
 // splines, polylines; blocks and their inserts), in the entity's own coordinates, with the
 // attributes each needs for its colour, width and name. io/dxf_reader.cpp turns them into curves.
 
+#include "engine/affine_map.h"
 #include "engine/elliptic_arc.h"
 #include "engine/nurbs.h"
 
@@ -81,6 +82,10 @@ struct Collected {
 
 // Reads the DXF text (ASCII) with dxflib. Stops collecting after `entityLimit` entities.
 [[nodiscard]] Collected collect(const QByteArray& data, qint64 entityLimit);
+
+// The arbitrary axis algorithm (DXF reference, "Object Coordinate Systems"): the map from the
+// plane whose normal is an entity's extrusion into the world; the identity for (0, 0, 1).
+[[nodiscard]] engine::AffineMap ocsMap(const Vec3& normal);
 
 // "SPLINE (handle 2F) on layer Outline"
 [[nodiscard]] std::string describe(const EntityInfo& info);

@@ -3,6 +3,7 @@
 #include "engine/affine_map.h"
 #include "engine/bezier_nodes.h"
 #include "io/dxf_collector.h"
+#include "io/project_reader.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -28,7 +29,6 @@ QString tr(const char* text)
 }
 
 constexpr int maxInsertDepth = 16;
-constexpr double maxCoordinate = 1e12;  // the project loader's
 
 QString text(const std::string& s)
 {
@@ -77,21 +77,6 @@ double unitFactor(const FileUnits& from, int insUnits, model::Units to)
     if (insUnits == 6 && to == model::Units::Millimetres)
         return 1000.0;
     return from.millimetres / target;
-}
-
-AffineMap ocsMap(const Vec3& normal)
-{
-    AffineMap m;
-    const double length = normal.norm();
-    if (!(length > 0) || !std::isfinite(length) || normal == Vec3::UnitZ())
-        return m;
-    const Vec3 z = normal / length;
-    const Vec3 x = (std::abs(z.x()) < 1.0 / 64 && std::abs(z.y()) < 1.0 / 64 ? Vec3::UnitY().cross(z) : Vec3::UnitZ().cross(z)).normalized();
-    const Vec3 y = z.cross(x).normalized();
-    m.linear.col(0) = x;
-    m.linear.col(1) = y;
-    m.linear.col(2) = z;
-    return m;
 }
 
 // What an entity in a block takes from the insert that places it.
@@ -202,7 +187,7 @@ private:
             for (int row = 0; row < insert.rows; ++row)
                 for (int column = 0; column < insert.columns; ++column) {
                     const AffineMap cell = engine::translation(Vec3(column * insert.columnSpacing, row * insert.rowSpacing, 0)).after(scale);
-                    const AffineMap local = ocsMap(insert.extrusion).after(engine::translation(insert.at).after(turn.after(cell)));
+                    const AffineMap local = dxf::ocsMap(insert.extrusion).after(engine::translation(insert.at).after(turn.after(cell)));
                     place(found->second, map.after(local), false, inherited, true, depth + 1);
                 }
             m_active.pop_back();

@@ -1,6 +1,7 @@
 #include "io/svg_reader.h"
 
 #include "engine/bezier_nodes.h"
+#include "io/project_reader.h"
 #include "io/svg_shapes.h"
 #include "io/svg_values.h"
 
@@ -32,7 +33,6 @@ const QString sodipodiNamespace = QStringLiteral("http://sodipodi.sourceforge.ne
 constexpr int maxDepth = 256;            // elements inside elements
 constexpr int maxUseDepth = 32;          // uses of uses
 constexpr int maxNotes = 1000;
-constexpr double maxCoordinate = 1e12;  // the project loader's
 
 struct Node {
     QString name;  // the local name; empty outside the SVG namespace
