@@ -20,6 +20,7 @@ add_library(curves_engine STATIC
     fit_bspline.cpp
     flatten.cpp
     global_spline.cpp
+    global_window.cpp
     kind_comparison.cpp
     knots.cpp
     local_spline.cpp

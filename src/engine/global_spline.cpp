@@ -90,7 +90,7 @@ private:
 // a knot interval was not positive or the solution is not finite (0 * x is 0 for every finite x,
 // NaN otherwise: one probe, no branches), which is how bad points surface here.
 template <typename Knot>
-bool solveInto(const CurveSpec& spec, const Ends& ends, std::vector<CubicBezier>& segments, Knot knot)
+bool solveInto(const CurveSpec& spec, const Ends& ends, std::vector<CubicBezier>& segments, Knot knot, std::vector<Vec3>* tangents)
 {
     const std::vector<Vec3>& p = spec.points;
     const std::size_t n = p.size();
@@ -104,6 +104,11 @@ bool solveInto(const CurveSpec& spec, const Ends& ends, std::vector<CubicBezier>
         solveTridiagonalIn(n, rows, work);
     auto tangent = [&](std::size_t i) { return spec.closed ? Vec3(work.x(i) - work.z(i) * f) : work.x(i); };
     const Vec3 firstTangent = tangent(0);  // slot 0 is overwritten before a closed curve's last segment
+    if (tangents) {
+        tangents->resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+            (*tangents)[i] = tangent(i);
+    }
     Vec3 d = firstTangent;
     double probe = 0.0;
     for (std::size_t i = 0; i < segments.size(); ++i) {
@@ -139,18 +144,18 @@ Ends clampedSlopes(const CurveSpec& spec)
 
 }  // namespace
 
-std::vector<CubicBezier> naturalSplineSegments(const CurveSpec& spec, std::vector<CubicBezier> storage)
+std::vector<CubicBezier> naturalSplineSegments(const CurveSpec& spec, std::vector<CubicBezier> storage, std::vector<Vec3>* tangents)
 {
     const Parameterization param = spec.parameterization;
     if (!solveInto(spec, clampedDerivatives(spec), storage,
-                   [param](const Vec3& a, const Vec3& b) { return knotInterval(a, b, param); }))
+                   [param](const Vec3& a, const Vec3& b) { return knotInterval(a, b, param); }, tangents))
         storage.clear();
     return storage;
 }
 
-std::vector<CubicBezier> functionSplineSegments(const CurveSpec& spec, std::vector<CubicBezier> storage)
+std::vector<CubicBezier> functionSplineSegments(const CurveSpec& spec, std::vector<CubicBezier> storage, std::vector<Vec3>* tangents)
 {
-    if (!solveInto(spec, clampedSlopes(spec), storage, [](const Vec3& a, const Vec3& b) { return b.x() - a.x(); }))
+    if (!solveInto(spec, clampedSlopes(spec), storage, [](const Vec3& a, const Vec3& b) { return b.x() - a.x(); }, tangents))
         storage.clear();
     const std::vector<Vec3>& p = spec.points;
     for (std::size_t i = 0; i < storage.size(); ++i) {  // x is linear in t: controls at the thirds

@@ -18,13 +18,14 @@
 
 namespace curves::engine {
 
-// The Bézier segments of a `natural` spec (knots from its parameterization).
-[[nodiscard]] std::vector<CubicBezier> naturalSplineSegments(const CurveSpec& spec,
-                                                             std::vector<CubicBezier> storage = {});
+// The Bézier segments of a `natural` spec (knots from its parameterization). With `tangents`,
+// the solution D_i is kept there too (what a windowed re-solve starts from: global_window.h).
+[[nodiscard]] std::vector<CubicBezier> naturalSplineSegments(const CurveSpec& spec, std::vector<CubicBezier> storage = {},
+                                                             std::vector<Vec3>* tangents = nullptr);
 
 // The Bézier segments of a `function` spec: y(x) with knots h_i = x_{i+1} - x_i; the x controls
-// sit exactly at the thirds of each interval, so x is linear in t.
-[[nodiscard]] std::vector<CubicBezier> functionSplineSegments(const CurveSpec& spec,
-                                                              std::vector<CubicBezier> storage = {});
+// sit exactly at the thirds of each interval, so x is linear in t. Tangents are d(x, y)/dx.
+[[nodiscard]] std::vector<CubicBezier> functionSplineSegments(const CurveSpec& spec, std::vector<CubicBezier> storage = {},
+                                                              std::vector<Vec3>* tangents = nullptr);
 
 }  // namespace curves::engine

@@ -29,7 +29,7 @@ BuildResult PiecewiseCurve::build(const CurveSpec& spec)
     return assemble(spec, {});
 }
 
-BuildResult PiecewiseCurve::assemble(const CurveSpec& spec, std::vector<CubicBezier> storage)
+BuildResult PiecewiseCurve::assemble(const CurveSpec& spec, std::vector<CubicBezier> storage, bool keepTangents)
 {
     // the global solvers check the points as they go; everything else is validated up front
     const bool checksPoints = spec.kind == CurveKind::Natural || spec.kind == CurveKind::Function;
@@ -46,15 +46,17 @@ BuildResult PiecewiseCurve::assemble(const CurveSpec& spec, std::vector<CubicBez
             return *error;
         break;
     case CurveKind::Function:
-    case CurveKind::Natural:
-        curve.m_bezier = spec.kind == CurveKind::Natural ? naturalSplineSegments(spec, std::move(storage))
-                                                         : functionSplineSegments(spec, std::move(storage));
+    case CurveKind::Natural: {
+        std::vector<Vec3>* tangents = keepTangents ? &curve.m_window.tangents : nullptr;
+        curve.m_bezier = spec.kind == CurveKind::Natural ? naturalSplineSegments(spec, std::move(storage), tangents)
+                                                         : functionSplineSegments(spec, std::move(storage), tangents);
         if (curve.m_bezier.empty()) {  // a bad point, or an overflow
             if (auto error = validate(spec))
                 return *error;
             return overflowError();
         }
         return curve;
+    }
     default:
         curve.m_bezier = std::move(storage);
         curve.m_bezier.resize(static_cast<std::size_t>(curve.m_segmentCount));
@@ -70,20 +72,34 @@ BuildResult PiecewiseCurve::assemble(const CurveSpec& spec, std::vector<CubicBez
 Rebuilt PiecewiseCurve::rebuild(PiecewiseCurve previous, const CurveSpec& spec, int firstPoint, int lastPoint)
 {
     const int n = static_cast<int>(spec.points.size());
-    const bool matches = isLocalKind(spec.kind) && previous.m_kind == spec.kind &&
+    const bool windowed = spec.kind == CurveKind::Natural || spec.kind == CurveKind::Function;
+    const bool matches = (isLocalKind(spec.kind) || windowed) && previous.m_kind == spec.kind &&
                          previous.m_closed == spec.closed && previous.m_dimension == spec.dimension &&
                          previous.m_segmentCount > 0 && previous.m_segmentCount == segmentCountFor(spec) &&
                          (spec.kind != CurveKind::Hermite || spec.tangents.size() == spec.points.size());
-    if (!matches) {
-        Rebuilt whole{assemble(spec, std::move(previous.m_bezier)), {}};
+    auto solveWhole = [&](bool keepTangents = false) {
+        Rebuilt whole{assemble(spec, std::move(previous.m_bezier), keepTangents), {}};
         if (const auto* curve = std::get_if<PiecewiseCurve>(&whole.curve))
             whole.resolved = {0, curve->segmentCount()};
         return whole;
-    }
+    };
+    if (!matches)
+        return solveWhole();
     firstPoint = std::clamp(firstPoint, 0, n - 1);
     lastPoint = std::clamp(lastPoint, firstPoint, n - 1);
+    // every point of a global curve moved (a transform): solve it whole, which checks the points
+    // as it goes (a separate pass over them would cost as much again)
+    if (windowed && lastPoint - firstPoint + 1 >= n)
+        return solveWhole(!previous.m_window.tangents.empty());
     if (auto error = validatePoints(spec, firstPoint, lastPoint))
         return {*error, {}};
+    if (windowed) {
+        if (auto range = resolveGlobalWindow(spec, previous.m_bezier, firstPoint, lastPoint, previous.m_window))
+            return {std::move(previous), *range};
+        // no tangents kept yet (the next move is windowed), the window would be the whole curve,
+        // or a value overflowed
+        return solveWhole(true);
+    }
     const SegmentRange range = segmentsShapedBy(spec, firstPoint, lastPoint);
     for (int k = 0; k < range.count; ++k) {
         const int s = (range.first + k) % previous.m_segmentCount;
@@ -93,6 +109,17 @@ Rebuilt PiecewiseCurve::rebuild(PiecewiseCurve previous, const CurveSpec& spec, 
         previous.m_bezier[static_cast<std::size_t>(s)] = z;
     }
     return {std::move(previous), range};
+}
+
+PiecewiseCurve PiecewiseCurve::preparedForEdits(PiecewiseCurve curve, const CurveSpec& spec)
+{
+    const bool global = spec.kind == CurveKind::Natural || spec.kind == CurveKind::Function;
+    if (!global || curve.m_kind != spec.kind || curve.m_segmentCount == 0 || !curve.m_window.tangents.empty())
+        return curve;
+    BuildResult prepared = assemble(spec, {}, true);  // the same spec: the same segments
+    if (auto* c = std::get_if<PiecewiseCurve>(&prepared))
+        return std::move(*c);
+    return curve;
 }
 
 int PiecewiseCurve::clampSegment(int segment) const noexcept

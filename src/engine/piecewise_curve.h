@@ -8,6 +8,7 @@
 // No value here is ever NaN or infinite: build() refuses a spec whose solution overflows.
 
 #include "engine/bezier.h"
+#include "engine/global_window.h"
 #include "engine/local_spline.h"
 #include "engine/polynomial.h"
 #include "engine/spec_error.h"
@@ -32,12 +33,18 @@ public:
     // Validates, solves (O(n) for every kind but the O(n²) polynomial) and converts to Bézier.
     [[nodiscard]] static BuildResult build(const CurveSpec& spec);
 
-    // After points (or tangents) [firstPoint, lastPoint] of a local-kind spec changed, and
-    // nothing else: recomputes only segmentsShapedBy() those points, reusing `previous`, and says
-    // which segments those were. Global kinds re-solve the whole curve in the previous curve's
-    // storage; a previous curve that does not match the spec is rebuilt from scratch (then every
-    // segment counts as re-solved).
+    // After points (or tangents) [firstPoint, lastPoint] of a spec changed, and nothing else:
+    // recomputes only the segments those points shape, reusing `previous`, and says which those
+    // were: segmentsShapedBy() for local kinds; for natural and function splines the window
+    // global_window.h bounds, exact to windowRelativeTolerance of the curve's extent (the whole
+    // curve when the window would cover it). The polynomial, and a previous curve that does not
+    // match the spec, are built again from scratch (then every segment counts as re-solved).
     [[nodiscard]] static Rebuilt rebuild(PiecewiseCurve previous, const CurveSpec& spec, int firstPoint, int lastPoint);
+
+    // Before a drag of a natural or function spline: the same curve (bit for bit) that also keeps
+    // its tangents, so that every rebuild() of the drag is windowed (a full solve, once). Other
+    // curves, and one that keeps them already, are returned as they are.
+    [[nodiscard]] static PiecewiseCurve preparedForEdits(PiecewiseCurve curve, const CurveSpec& spec);
 
     [[nodiscard]] CurveKind kind() const noexcept { return m_kind; }
     [[nodiscard]] int dimension() const noexcept { return m_dimension; }
@@ -80,8 +87,9 @@ public:
     [[nodiscard]] const std::vector<std::string>& warnings() const noexcept { return m_warnings; }
 
 private:
-    // build() into `storage`, reusing its capacity (a drag re-solves without allocating).
-    [[nodiscard]] static BuildResult assemble(const CurveSpec& spec, std::vector<CubicBezier> storage);
+    // build() into `storage`, reusing its capacity (a drag re-solves without allocating); a global
+    // kind keeps its tangents for windowed rebuilds if asked.
+    [[nodiscard]] static BuildResult assemble(const CurveSpec& spec, std::vector<CubicBezier> storage, bool keepTangents = false);
     [[nodiscard]] std::optional<SpecError> buildPolynomial(const CurveSpec& spec);
     [[nodiscard]] int clampSegment(int segment) const noexcept;
     [[nodiscard]] Vec3 graphOrClampedPoint(int segment, double t) const;
@@ -98,6 +106,7 @@ private:
     std::vector<double> m_knotX;         // polynomial kind: the nodes x_i
     double m_approximationError = 0.0;
     std::vector<std::string> m_warnings;
+    GlobalWindowState m_window;  // natural and function kinds being edited
 };
 
 // What rebuild() gives: the curve (or why there is none) and the segments it recomputed,

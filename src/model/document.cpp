@@ -46,9 +46,21 @@ Document::~Document() = default;
 
 int Document::rowOf(CurveId id) const noexcept
 {
-    const auto& c = m_project.curves;
-    const auto it = std::find_if(c.begin(), c.end(), [id](const CurveData& d) { return d.id == id; });
-    return it == c.end() ? -1 : static_cast<int>(it - c.begin());
+    if (id.value < m_idBase || id.value - m_idBase >= m_rowOfId.size())
+        return -1;
+    return m_rowOfId[static_cast<std::size_t>(id.value - m_idBase)];
+}
+
+void Document::indexRows(int first, int last)
+{
+    for (int row = first; row < last; ++row) {
+        const quint64 id = m_project.curves[static_cast<std::size_t>(row)].id.value;
+        Q_ASSERT_X(id >= m_idBase, "Document", "a curve's id was allocated before the document was reset");
+        const auto k = static_cast<std::size_t>(id - m_idBase);
+        if (k >= m_rowOfId.size())
+            m_rowOfId.resize(std::max<std::size_t>(k + 1, m_rowOfId.size() * 2), -1);
+        m_rowOfId[k] = row;
+    }
 }
 
 int Document::requireRow(CurveId id) const
@@ -80,13 +92,27 @@ void Document::reset(Project project)
 {
     emit modelAboutToBeReset();
     m_undoStack.clear();
+    m_idBase = m_nextId;
     for (CurveData& c : project.curves)
         c.id = allocateId();
     m_project = std::move(project);
+    m_rowOfId.assign(m_project.curves.size(), -1);
+    indexRows(0, curveCount());
     m_geometry.clear();
+    m_geometry.reserve(m_project.curves.size());
     for (const CurveData& c : m_project.curves)
         m_geometry.push_back(solve(c.spec));
     emit modelReset();
+}
+
+void Document::prepareEdits(CurveId id)
+{
+    const int row = rowOf(id);
+    if (row < 0)
+        return;
+    auto& geometry = m_geometry[static_cast<std::size_t>(row)];
+    if (auto* curve = std::get_if<engine::PiecewiseCurve>(&geometry))
+        geometry = engine::PiecewiseCurve::preparedForEdits(std::move(*curve), m_project.curves[static_cast<std::size_t>(row)].spec);
 }
 
 void Document::resolveAll(int row)
@@ -123,6 +149,7 @@ void Document::insertCurve(CurveData curve, int row)
     engine::fitNodes(curve.spec);
     m_geometry.insert(m_geometry.begin() + row, solve(curve.spec));
     m_project.curves.insert(m_project.curves.begin() + row, std::move(curve));
+    indexRows(row, curveCount());  // O(1) for an append, the common case
     emit curveInserted(id, row);
 }
 
@@ -135,6 +162,8 @@ CurveData Document::takeCurve(CurveId id)
     CurveData taken = std::move(m_project.curves[static_cast<std::size_t>(row)]);
     m_project.curves.erase(m_project.curves.begin() + row);
     m_geometry.erase(m_geometry.begin() + row);
+    m_rowOfId[static_cast<std::size_t>(id.value - m_idBase)] = -1;
+    indexRows(row, curveCount());
     emit curveRemoved(id, row);
     return taken;
 }
@@ -156,6 +185,7 @@ void Document::moveCurve(CurveId id, int toRow)
     };
     rotate(m_project.curves);
     rotate(m_geometry);
+    indexRows(std::min(from, toRow), std::max(from, toRow) + 1);
     emit curveMoved(id, from, toRow);
 }
 

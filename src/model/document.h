@@ -67,6 +67,11 @@ public:
     void reset(Project project);
     [[nodiscard]] CurveId allocateId() noexcept { return CurveId{m_nextId++}; }
 
+    // Before a drag of curve `id`: its solved geometry keeps what makes every move of the drag
+    // local (a natural or function spline's tangents: engine/global_window.h). Nothing a view
+    // sees changes, so nothing is announced.
+    void prepareEdits(CurveId id);
+
     // --- raw mutators, for commands only -------------------------------------------------------
     void insertCurve(CurveData curve, int row);
     [[nodiscard]] CurveData takeCurve(CurveId id);
@@ -119,10 +124,15 @@ private:
                   std::span<const engine::Vec3> values);
     void resolveAll(int row);
     void resolvePoints(int row, int firstPoint, int lastPoint);
+    void indexRows(int first, int last);  // m_rowOfId for the curves at rows [first, last)
 
     Project m_project;
     std::vector<engine::BuildResult> m_geometry;  // parallel to m_project.curves
     quint64 m_nextId = 1;
+    // rowOf() in O(1): the row of the curve with id m_idBase + k, or -1. Every id a curve of this
+    // document has was allocated since reset(), which sets m_idBase, so the table stays compact.
+    std::vector<int> m_rowOfId;
+    quint64 m_idBase = 1;
     QUndoStack m_undoStack;  // last: destroyed first, while the commands' Document still exists
 };
 

@@ -245,6 +245,7 @@ std::unique_ptr<PointDrag> Editor::beginPointDrag(CurveId id, std::vector<int> i
     std::vector<Vec3> here;
     for (int i : indices)
         here.push_back(c->spec.points[static_cast<std::size_t>(i)]);
+    m_document.prepareEdits(id);  // every move of a long natural spline re-solves a window
     return std::make_unique<PointDrag>(m_document, std::make_unique<MovePointsCommand>(
         m_document, id, MovePointsCommand::Target::Points, std::move(indices), std::move(here), text), std::move(followers));
 }

@@ -10,6 +10,7 @@ foreach(test
         tst_analysis
         tst_curve_measures
         tst_local_rebuild
+        tst_global_window
         tst_polynomial
         tst_sampling
         tst_view_orientation

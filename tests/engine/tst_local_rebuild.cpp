@@ -1,8 +1,9 @@
 // Local edits stay local: after moving points of a local-kind curve, rebuild() gives exactly the
 // curve a full build() gives (bit for bit), touching only segmentsShapedBy() the moved points;
 // the segments it reports are exactly those that change (i-2..i+1 for Catmull-Rom, i-1..i for
-// Hermite, i-3..i for B-splines, one or two for Bézier). Global kinds fall back to a full build,
-// and a move that makes the spec invalid is refused with validate()'s message.
+// Hermite, i-3..i for B-splines, one or two for Bézier). A short global curve is solved whole
+// (longer ones re-solve a window: tst_global_window), and a move that makes the spec invalid is
+// refused with validate()'s message.
 
 #include "engine/validate.h"
 #include "support/engine_support.h"
@@ -109,7 +110,7 @@ private slots:
         QVERIFY(std::holds_alternative<SpecError>(PiecewiseCurve::rebuild(curve, spec, 4, 4).curve));
     }
 
-    void globalKindsFallBackToAFullBuild()
+    void aShortGlobalCurveIsSolvedWhole()
     {
         std::mt19937_64 rng(44);
         CurveSpec spec = curves::test::randomSpec(rng, CurveKind::Natural, false, 20, 2);
