@@ -1,14 +1,17 @@
 # File formats: the project file (read, write, atomic save), CSV sampling and exporters.
 add_library(curves_io STATIC
+    chunked_text.cpp
     drawing.cpp
     dxf_collector.cpp
     dxf_reader.cpp
     dxf_writer.cpp
     exporter.cpp
     import_report.cpp
+    number_text.cpp
     json_syntax_error.cpp
     painted_drawing.cpp
     point_text.cpp
+    project_fast_reader.cpp
     project_file.cpp
     project_reader.cpp
     project_writer.cpp

@@ -326,7 +326,7 @@ private:
             c.locked = l->locked;
         }
         if (!s.fitPoints.empty())
-            fitSpline(s, c.spec);
+            c.spec.points = s.fitPoints;
         else if (!bezier(s, c.spec, where))
             return;
         for (Vec3& p : c.spec.points) {
@@ -337,6 +337,9 @@ private:
                 return;
             }
         }
+        // in the drawing's units, where scaling may have made neighbours equal
+        if (!s.fitPoints.empty() && !fitSpline(s, c.spec, where))
+            return;
         c.spec.dimension = std::any_of(c.spec.points.begin(), c.spec.points.end(), [](const Vec3& p) { return p.z() != 0.0; }) ? 3 : 2;
         if (c.spec.kind == engine::CurveKind::Bezier) {
             c.spec.nodes = engine::detectedNodes(c.spec);
@@ -395,18 +398,23 @@ private:
         return true;
     }
 
-    // A spline given by fit points only: the natural cubic spline through them, chordal.
-    void fitSpline(const dxf::Shape& s, engine::CurveSpec& spec)
+    // A spline given by fit points only (spec.points, scaled): the natural cubic spline through
+    // them, chordal, so without repeated neighbours; false (with a note) when one point is left.
+    bool fitSpline(const dxf::Shape& s, engine::CurveSpec& spec, const QString& where)
     {
         spec.kind = engine::CurveKind::Natural;
         spec.parameterization = engine::Parameterization::Chordal;
-        for (const Vec3& p : s.fitPoints)
-            if (spec.points.empty() || p != spec.points.back())
-                spec.points.push_back(p);
-        if (s.closed && spec.points.size() > 3 && spec.points.back() == spec.points.front())
-            spec.points.pop_back();
-        spec.closed = s.closed && spec.points.size() >= 3;
+        std::vector<Vec3>& p = spec.points;
+        p.erase(std::unique(p.begin(), p.end()), p.end());
+        if (s.closed && p.size() > 2 && p.back() == p.front())
+            p.pop_back();  // the closing chord is the spline's own: a repeated first point would be a zero one
+        if (p.size() < 2) {
+            m_out.notes.push_back({ImportNote::Kind::Error, where, tr("its fit points are all one point: it draws nothing; it is left out")});
+            return false;
+        }
+        spec.closed = s.closed && p.size() >= 3;
         ++m_fitSplines;
+        return true;
     }
 
     void report()

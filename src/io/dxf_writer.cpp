@@ -10,27 +10,60 @@
 #include <QList>
 #include <QString>
 
+#include <cctype>
+#include <charconv>
+#include <cstring>
+#include <span>
+
 namespace curves::io {
 
 namespace {
 
-// A dxflib writer into memory: the base class's file is never written (all output methods are
-// overridden), so the DXF can be committed atomically like every other export.
+// A dxflib writer into a ChunkedText (the base class's file is never written: all output methods
+// are overridden), so the DXF streams to the file it is committed to atomically; or, while
+// `capture` is set, into that buffer.
 class BufferWriter final : public DL_WriterA {
 public:
-    explicit BufferWriter(QByteArray& out) : DL_WriterA("/dev/null", DL_Codes::AC1015), m_out(out) {}
-    void dxfReal(int gc, double value) const override { line(gc, formatNumber(value)); }
-    void dxfInt(int gc, int value) const override { line(gc, QByteArray::number(value)); }
-    void dxfHex(int gc, int value) const override { line(gc, QByteArray::number(value, 16).toUpper()); }
-    void dxfString(int gc, const char* value) const override { line(gc, QByteArray(value)); }
-    void dxfString(int gc, const std::string& value) const override { line(gc, QByteArray::fromStdString(value)); }
+    explicit BufferWriter(ChunkedText& out) : DL_WriterA("/dev/null", DL_Codes::AC1015), m_out(out) {}
+    void dxfReal(int gc, double value) const override
+    {
+        char text[maxNumberText];
+        line(gc, std::string_view(text, std::size_t(writeNumber(text, value) - text)));
+    }
+    void dxfInt(int gc, int value) const override
+    {
+        char text[16];
+        line(gc, std::string_view(text, std::size_t(std::to_chars(text, text + sizeof text, value).ptr - text)));
+    }
+    void dxfHex(int gc, int value) const override
+    {
+        char text[16];
+        char* end = std::to_chars(text, text + sizeof text, unsigned(value), 16).ptr;
+        for (char* c = text; c < end; ++c)
+            *c = char(std::toupper(static_cast<unsigned char>(*c)));
+        line(gc, std::string_view(text, std::size_t(end - text)));
+    }
+    void dxfString(int gc, const char* value) const override { line(gc, value); }
+    void dxfString(int gc, const std::string& value) const override { line(gc, value); }
+    void setCapture(QByteArray* capture) { m_capture = capture; }
 
 private:
-    void line(int gc, const QByteArray& value) const
+    void line(int gc, std::string_view value) const
     {
-        m_out += QByteArray::number(gc).rightJustified(3, ' ') + '\n' + value + '\n';
+        char digits[12], code[16];
+        const auto count = std::size_t(std::to_chars(digits, digits + sizeof digits, gc).ptr - digits);
+        const std::size_t pad = count < 3 ? 3 - count : 0;  // right-justified in three columns
+        std::memset(code, ' ', pad);
+        std::memcpy(code + pad, digits, count);
+        const std::string_view text(code, pad + count);
+        if (m_capture) {
+            m_capture->append(text.data(), qsizetype(text.size())).append('\n').append(value.data(), qsizetype(value.size())).append('\n');
+            return;
+        }
+        m_out.appendLine(text, value);
     }
-    QByteArray& m_out;
+    ChunkedText& m_out;
+    QByteArray* m_capture = nullptr;
 };
 
 // The nearest of the standard AutoCAD colours 1-9.
@@ -64,16 +97,24 @@ int insertionUnits(model::Units units)
     return units == model::Units::Inches ? 1 : 4;  // CAD has no pixel: px drawings are written in mm
 }
 
-// What is written for one curve: its layer and entity attributes, its points in the file's units.
+// What is written for one curve: its layer and entity attributes, its pieces and the factor to
+// the file's units (applied as they are written: a large curve is not copied).
 struct CurveOut {
     std::string layer;
     DL_Attributes attributes;
-    std::vector<engine::CubicBezier> pieces;
+    std::span<const engine::CubicBezier> pieces;
+    double scale = 1.0;
     bool closed = false;
     bool planar = true;
+    [[nodiscard]] engine::CubicBezier piece(std::size_t i) const
+    {
+        const engine::CubicBezier& z = pieces[i];
+        return scale == 1.0 ? z : engine::CubicBezier{z.p0 * scale, z.c1 * scale, z.c2 * scale, z.p3 * scale};
+    }
 };
 
-void writeSpline(DL_Dxf& dxf, BufferWriter& w, const CurveOut& c, const engine::CubicBezier* first, std::size_t count)
+// One SPLINE of pieces [first, first + count).
+void writeSpline(DL_Dxf& dxf, BufferWriter& w, const CurveOut& c, std::size_t first, std::size_t count)
 {
     const std::vector<double> knots = bezierKnots(count);
     DL_SplineData spline(3, int(knots.size()), int(3 * count + 1), 0, c.planar ? 8 : 0);
@@ -81,20 +122,57 @@ void writeSpline(DL_Dxf& dxf, BufferWriter& w, const CurveOut& c, const engine::
     for (double k : knots)
         dxf.writeKnot(w, DL_KnotData(k));
     auto control = [&](const engine::Vec3& p) { dxf.writeControlPoint(w, DL_ControlPointData(p.x(), p.y(), p.z(), 1.0)); };
-    control(first->p0);
-    for (std::size_t i = 0; i < count; ++i) {
-        control(first[i].c1);
-        control(first[i].c2);
-        control(first[i].p3);
+    control(c.piece(first).p0);
+    for (std::size_t i = first; i < first + count; ++i) {
+        const engine::CubicBezier z = c.piece(i);
+        control(z.c1);
+        control(z.c2);
+        control(z.p3);
+    }
+}
+
+// One SPLINE a piece. They differ only in their handles and control points, so the first is
+// written by dxflib and its other lines are copied for the rest (a million pieces are written in
+// a fraction of the time, byte for byte as dxflib writes them).
+void writeSplinePerPiece(DL_Dxf& dxf, BufferWriter& w, ChunkedText& out, const CurveOut& c)
+{
+    if (c.pieces.empty())
+        return;
+    QByteArray first;
+    w.setCapture(&first);
+    writeSpline(dxf, w, c, 0, 1);
+    w.setCapture(nullptr);
+    out.append(std::string_view(first.constData(), std::size_t(first.size())));
+    // "  0\nSPLINE\n", the handle's two lines, then everything up to the first control point
+    const QList<QByteArray> lines = first.split('\n');
+    QByteArray head, rest;
+    for (qsizetype i = 0; i + 1 < lines.size(); i += 2) {
+        if (lines[i] == " 10")
+            break;
+        QByteArray& part = i == 0 ? head : rest;
+        if (i != 2)  // the handle
+            part += lines[i] + '\n' + lines[i + 1] + '\n';
+    }
+    const std::string_view headText(head.constData(), std::size_t(head.size())), restText(rest.constData(), std::size_t(rest.size()));
+    auto control = [&](const engine::Vec3& p) { dxf.writeControlPoint(w, DL_ControlPointData(p.x(), p.y(), p.z(), 1.0)); };
+    for (std::size_t k = 1; k < c.pieces.size(); ++k) {
+        out.append(headText);
+        w.handle();
+        out.append(restText);
+        const engine::CubicBezier z = c.piece(k);
+        control(z.p0);
+        control(z.c1);
+        control(z.c2);
+        control(z.p3);
     }
 }
 
 // The curve as a polyline within `tolerance`: LWPOLYLINE in the plane, a 3-D POLYLINE in space.
 void writePolyline(BufferWriter& w, const CurveOut& c, double tolerance)
 {
-    std::vector<engine::Vec3> vertices{c.pieces.front().p0};
-    for (const engine::CubicBezier& z : c.pieces)
-        engine::flattenPiece(z, tolerance, [&](const engine::Vec3& p) { vertices.push_back(p); });
+    std::vector<engine::Vec3> vertices{c.piece(0).p0};
+    for (std::size_t i = 0; i < c.pieces.size(); ++i)
+        engine::flattenPiece(c.piece(i), tolerance, [&](const engine::Vec3& p) { vertices.push_back(p); });
     if (c.closed && vertices.size() > 2)
         vertices.pop_back();  // the closed flag joins the last vertex to the first
     const int flags = (c.closed ? 1 : 0) | (c.planar ? 0 : 8);
@@ -194,9 +272,13 @@ int nearestLineweight(double millimetres)
 
 QByteArray dxfDocument(const Drawing& drawing, const ExportOptions& options)
 {
+    return collectText([&](ChunkedText& out) { writeDxf(drawing, options, out); });
+}
+
+void writeDxf(const Drawing& drawing, const ExportOptions& options, ChunkedText& out)
+{
     const double toMm = model::millimetresPerUnit(drawing.units);
     const double scale = drawing.units == model::Units::Pixels ? toMm : 1.0;  // px are written as mm
-    QByteArray out;
     BufferWriter w(out);
     DL_Dxf dxf;
     // the sequence dxflib's manual gives for an AutoCAD-readable R2000 file
@@ -220,7 +302,8 @@ QByteArray dxfDocument(const Drawing& drawing, const ExportOptions& options)
                        DL_Attributes("", nearestAci(drawing.curves[i].color), 100, "CONTINUOUS", 1.0));
     w.tableEnd();
     w.tableStyle(1);
-    dxf.writeStyle(w, DL_StyleData("standard", 0, 2.5, 1.0, 0.0, 0, 2.5, "txt", ""));
+    // "Standard", as dxflib spells it: it then records the handle the DIMSTYLE refers to (else garbage)
+    dxf.writeStyle(w, DL_StyleData("Standard", 0, 2.5, 1.0, 0.0, 0, 2.5, "txt", ""));
     w.tableEnd();
     dxf.writeView(w);
     dxf.writeUcs(w);
@@ -247,27 +330,27 @@ QByteArray dxfDocument(const Drawing& drawing, const ExportOptions& options)
         c.attributes = DL_Attributes(c.layer, nearestAci(d.color), int(d.color.rgb() & 0xffffffu), nearestLineweight(d.width * toMm), "BYLAYER");
         c.closed = d.closed;
         c.pieces = d.pieces;
-        for (engine::CubicBezier& z : c.pieces) {
-            if (scale != 1.0)
-                z = {z.p0 * scale, z.c1 * scale, z.c2 * scale, z.p3 * scale};
+        c.scale = scale;
+        for (const engine::CubicBezier& z : c.pieces)
             c.planar = c.planar && z.p0.z() == 0 && z.c1.z() == 0 && z.c2.z() == 0 && z.p3.z() == 0;
-        }
         switch (options.dxfCurves) {
-        case ExportOptions::DxfCurves::SplinePerCurve: writeSpline(dxf, w, c, c.pieces.data(), c.pieces.size()); break;
-        case ExportOptions::DxfCurves::SplinePerPiece:
-            for (const engine::CubicBezier& z : c.pieces)
-                writeSpline(dxf, w, c, &z, 1);
-            break;
+        case ExportOptions::DxfCurves::SplinePerCurve: writeSpline(dxf, w, c, 0, c.pieces.size()); break;
+        case ExportOptions::DxfCurves::SplinePerPiece: writeSplinePerPiece(dxf, w, out, c); break;
         case ExportOptions::DxfCurves::Polyline:
             writePolyline(w, c, std::max(options.dxfToleranceMm, 1e-9) / (drawing.units == model::Units::Pixels ? 1.0 : toMm));
             break;
         }
     }
     w.sectionEnd();
+    QByteArray objects;  // small: completed with its owners before it is written
+    w.setCapture(&objects);
     dxf.writeObjects(w);
     dxf.writeObjectsEnd(w);
     w.dxfEOF();
-    return withObjectOwners(out);
+    w.setCapture(nullptr);
+    const QByteArray owned = withObjectOwners(objects);
+    out.append(std::string_view(owned.constData(), std::size_t(owned.size())));
+    out.flush();
 }
 
 }  // namespace curves::io

@@ -8,6 +8,7 @@
 // inch). The file structure comes from dxflib (the library QCAD uses); numbers are written in
 // their shortest round-trip form.
 
+#include "io/chunked_text.h"
 #include "io/drawing.h"
 
 #include <QByteArray>
@@ -15,6 +16,8 @@
 namespace curves::io {
 
 [[nodiscard]] QByteArray dxfDocument(const Drawing& drawing, const ExportOptions& options = {});
+// The same text into `out` as it is made (an export streams it to the file); flushed at the end.
+void writeDxf(const Drawing& drawing, const ExportOptions& options, ChunkedText& out);
 
 // The standard lineweight (hundredths of a millimetre: 0, 5, 9, ... 211) nearest to a width in mm.
 [[nodiscard]] int nearestLineweight(double millimetres);

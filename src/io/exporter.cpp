@@ -57,8 +57,17 @@ bool isSameFile(const QString& a, const QString& b)
            ::stat(QFile::encodeName(b).constData(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
-std::variant<QByteArray, Error> exportedBytes(const model::Project& project, const QString& target, const ExportOptions& options,
-                                              const QString& source)
+namespace {
+
+struct Prepared {
+    Drawing drawing;
+    ExportFormat format;
+    ExportOptions options;
+};
+
+// The drawing to export to `target`, its format and options, or why there is none.
+std::variant<Prepared, Error> prepare(const model::Project& project, const QString& target, const ExportOptions& options,
+                                      const QString& source)
 {
     if (isSameFile(target, source))
         return Error{target, QString(),
@@ -71,13 +80,34 @@ std::variant<QByteArray, Error> exportedBytes(const model::Project& project, con
     ExportOptions chosen = options;
     if (*format == ExportFormat::Dxf)
         chosen.view = engine::StandardView::Top;  // DXF keeps the true 3-D splines, seen from any side in CAD
-    return exportBytes(collectDrawing(project, chosen), *format, chosen, target);
+    return Prepared{collectDrawing(project, chosen), *format, chosen};
+}
+
+}  // namespace
+
+std::variant<QByteArray, Error> exportedBytes(const model::Project& project, const QString& target, const ExportOptions& options,
+                                              const QString& source)
+{
+    auto prepared = prepare(project, target, options, source);
+    if (const auto* e = std::get_if<Error>(&prepared))
+        return *e;
+    const Prepared& p = std::get<Prepared>(prepared);
+    return exportBytes(p.drawing, p.format, p.options, target);
 }
 
 std::optional<Error> exportDrawing(const model::Project& project, const QString& target, const ExportOptions& options,
                                    const QString& source)
 {
-    auto bytes = exportedBytes(project, target, options, source);
+    auto prepared = prepare(project, target, options, source);
+    if (const auto* e = std::get_if<Error>(&prepared))
+        return *e;
+    const Prepared& p = std::get<Prepared>(prepared);
+    // the text formats stream to the file: never a second copy of a large drawing in memory
+    if (p.format == ExportFormat::Svg)
+        return writeFileAtomically(target, [&p](ChunkedText& out) { writeSvg(p.drawing, out); });
+    if (p.format == ExportFormat::Dxf)
+        return writeFileAtomically(target, [&p](ChunkedText& out) { writeDxf(p.drawing, p.options, out); });
+    auto bytes = exportBytes(p.drawing, p.format, p.options, target);
     if (const auto* e = std::get_if<Error>(&bytes))
         return *e;
     return writeFileAtomically(target, std::get<QByteArray>(bytes));

@@ -59,6 +59,13 @@ int removeStaleSaveTemporaries(const QString& path)
 
 std::optional<Error> writeFileAtomically(const QString& path, const QByteArray& data)
 {
+    return writeFileAtomically(path, [&data](ChunkedText& out) {
+        out.append(std::string_view(data.constData(), std::size_t(data.size())));
+    });
+}
+
+std::optional<Error> writeFileAtomically(const QString& path, const std::function<void(ChunkedText&)>& produce)
+{
     removeStaleSaveTemporaries(path);
     QSaveFile file(path);
     // Unbuffered: with Qt's write buffer a short write (full disk, file size limit) is lost at
@@ -66,13 +73,23 @@ std::optional<Error> writeFileAtomically(const QString& path, const QByteArray& 
     // reports the short count and the save is cancelled.
     if (!file.open(QIODevice::WriteOnly | QIODevice::Unbuffered))
         return Error{path, QString(), tr("cannot be written: %1").arg(file.errorString())};
-    const qint64 written = file.write(data);
-    if (written != data.size()) {
-        const QString reason = written < 0 || file.error() != QFileDevice::NoError
-                                   ? file.errorString()
-                                   : tr("only %1 of %2 bytes could be written (is the disk full?)").arg(written).arg(data.size());
+    QString failure;  // why a chunk could not be written
+    qint64 total = 0;
+    ChunkedText out([&](std::string_view chunk) {
+        const qint64 written = file.write(chunk.data(), qint64(chunk.size()));
+        if (written == qint64(chunk.size())) {
+            total += written;
+            return true;
+        }
+        failure = written < 0 || file.error() != QFileDevice::NoError
+                     ? file.errorString()
+                     : tr("only %1 of %2 bytes could be written (is the disk full?)").arg(total + written).arg(total + qint64(chunk.size()));
+        return false;
+    });
+    produce(out);
+    if (!out.flush()) {
         file.cancelWriting();
-        return Error{path, QString(), tr("cannot be written: %1").arg(reason)};
+        return Error{path, QString(), tr("cannot be written: %1").arg(failure)};
     }
     // QSaveFile's commit() renames without syncing: make the data durable first, and check it
     // (a failing fdatasync is a write that may not have reached the disk)
@@ -110,7 +127,7 @@ std::optional<Error> backUpBeforeSave(const QString& path)
 
 std::optional<Error> saveProject(const QString& path, const model::Project& project)
 {
-    return writeFileAtomically(path, writeProject(project));
+    return writeFileAtomically(path, [&project](ChunkedText& out) { writeProject(project, out); });
 }
 
 }  // namespace curves::io

@@ -3,7 +3,10 @@
 // unreadable files with the system's reason. Saving is atomic (QSaveFile): on any failure (full
 // disk, no permission) the previous file is left as it was and the reason is returned.
 
+#include "io/chunked_text.h"
 #include "io/project_reader.h"
+
+#include <functional>
 
 namespace curves::io {
 
@@ -20,6 +23,8 @@ namespace curves::io {
 // saves of `path` that were killed (where the file system has no O_TMPFILE, QSaveFile names them
 // NAME.XXXXXX) are removed first once they are over 10 minutes old: no live save is that slow.
 [[nodiscard]] std::optional<Error> writeFileAtomically(const QString& path, const QByteArray& data);
+// The same for text made as it is written (a large project or export), a chunk at a time.
+[[nodiscard]] std::optional<Error> writeFileAtomically(const QString& path, const std::function<void(ChunkedText&)>& produce);
 
 // The removal itself; returns how many were removed.
 int removeStaleSaveTemporaries(const QString& path);

@@ -1,6 +1,7 @@
 #include "io/project_reader.h"
 
 #include "io/json_syntax_error.h"
+#include "io/project_fast_reader.h"
 
 #include "engine/bezier_nodes.h"
 #include "engine/piecewise_curve.h"
@@ -335,6 +336,13 @@ private:
 }  // namespace
 
 std::variant<LoadedProject, Error> readProject(const QByteArray& json, const QString& source, qint64 pointLimit)
+{
+    if (auto project = readWellFormedProject(std::string_view(json.constData(), std::size_t(json.size())), pointLimit))
+        return LoadedProject{std::move(*project), {}};
+    return readProjectThoroughly(json, source, pointLimit);
+}
+
+std::variant<LoadedProject, Error> readProjectThoroughly(const QByteArray& json, const QString& source, qint64 pointLimit)
 {
     if (json.trimmed().isEmpty())
         return Error{source, QString(), tr("the file is empty")};

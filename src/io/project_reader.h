@@ -34,9 +34,13 @@ struct LoadedProject {
     QStringList warnings;  // "shapes.curves: curves[0]: unknown key "colour" ignored"
 };
 
-// The point limit is a parameter so tests can check it without a 200 MB file.
+// The point limit is a parameter so tests can check it without a 200 MB file. A well-formed file
+// is read by the fast path (project_fast_reader.h); anything else, thoroughly.
 [[nodiscard]] std::variant<LoadedProject, Error> readProject(const QByteArray& json, const QString& source,
                                                              qint64 pointLimit = maxTotalPoints);
+// The thorough reader alone, every check with its message: what readProject() falls back to.
+[[nodiscard]] std::variant<LoadedProject, Error> readProjectThoroughly(const QByteArray& json, const QString& source,
+                                                                       qint64 pointLimit = maxTotalPoints);
 
 // The first curve the engine refuses, as a file error ("curves[1].points[4]: x must increase ...").
 [[nodiscard]] std::optional<Error> firstUnsolvableCurve(const model::Project& project, const QString& source);

@@ -4,7 +4,8 @@
 #include "engine/curve_kind.h"
 #include "io/project_reader.h"
 
-#include <QLocale>
+#include <cstdio>
+#include <string>
 
 namespace curves::io {
 
@@ -16,44 +17,42 @@ using engine::Vec3;
 // outside the Basic Multilingual Plane (surrogate pairs in UTF-16, emoji among them) are encoded
 // whole; a lone surrogate, which UTF-8 cannot carry, is written as its \u escape, so that
 // load -> save -> load gives back every string exactly.
-QByteArray quoted(const QString& s)
+void quoted(ChunkedText& out, QStringView s)
 {
-    QByteArray out = "\"";
-    QString plain;  // characters written as they are, encoded together
-    auto flush = [&] {
-        out += plain.toUtf8();
-        plain.clear();
+    out.append('"');
+    qsizetype plain = 0;  // s[plain, i) is written as it is, encoded together
+    auto flush = [&](qsizetype i) {
+        if (i > plain) {
+            const QByteArray utf8 = s.sliced(plain, i - plain).toUtf8();
+            out.append(std::string_view(utf8.constData(), std::size_t(utf8.size())));
+        }
     };
-    auto escape = [&](char16_t u) {
-        flush();
-        out += "\\u" + QByteArray::number(u, 16).rightJustified(4, '0');
+    auto escape = [&](qsizetype i, std::string_view text) {
+        flush(i);
+        out.append(text);
+        plain = i + 1;
     };
     for (qsizetype i = 0; i < s.size(); ++i) {
         const QChar c = s[i];
         const char16_t u = c.unicode();
         if (c.isHighSurrogate() && i + 1 < s.size() && s[i + 1].isLowSurrogate()) {
-            plain += c;
-            plain += s[++i];
-        } else if (c.isSurrogate()) {
-            escape(u);
-        } else if (u == '"' || u == '\\') {
-            flush();
-            out += '\\';
-            out += char(u);
+            ++i;
+        } else if (c.isSurrogate() || (u < 0x20 && u != '\n' && u != '\t')) {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "\\u%04x", unsigned(u));
+            escape(i, hex);
+        } else if (u == '"') {
+            escape(i, "\\\"");
+        } else if (u == '\\') {
+            escape(i, "\\\\");
         } else if (u == '\n') {
-            flush();
-            out += "\\n";
+            escape(i, "\\n");
         } else if (u == '\t') {
-            flush();
-            out += "\\t";
-        } else if (u < 0x20) {
-            escape(u);
-        } else {
-            plain += c;
+            escape(i, "\\t");
         }
     }
-    flush();
-    return out + '"';
+    flush(s.size());
+    out.append('"');
 }
 
 // "#1f77b4", or "#123456789abc" for a colour read with more than 8 bits a channel (QColor keeps
@@ -68,89 +67,160 @@ QByteArray colorText(const QColor& color)
     return '#' + hex4(v.red()) + hex4(v.green()) + hex4(v.blue());
 }
 
-QByteArray vector(const Vec3& v, int dimension)
+void vector(ChunkedText& out, const Vec3& v, int dimension)
 {
-    QByteArray out = "[" + formatNumber(v.x()) + ", " + formatNumber(v.y());
-    if (dimension == 3)
-        out += ", " + formatNumber(v.z());
-    return out + "]";
+    out.append('[');
+    out.number(v.x());
+    out.append(", ");
+    out.number(v.y());
+    if (dimension == 3) {
+        out.append(", ");
+        out.number(v.z());
+    }
+    out.append(']');
 }
 
-QByteArray vectorList(const std::vector<Vec3>& list, int dimension, const QByteArray& indent)
+constexpr std::string_view indent = "      ";
+
+void vectorList(ChunkedText& out, const std::vector<Vec3>& list, int dimension)
 {
-    if (list.empty())
-        return "[]";
-    QByteArray out = "[\n";
-    for (std::size_t i = 0; i < list.size(); ++i)
-        out += indent + "  " + vector(list[i], dimension) + (i + 1 < list.size() ? ",\n" : "\n");
-    return out + indent + "]";
+    if (list.empty()) {
+        out.append("[]");
+        return;
+    }
+    out.append("[\n");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        out.append(indent);
+        out.append("  ");
+        vector(out, list[i], dimension);
+        out.append(i + 1 < list.size() ? ",\n" : "\n");
+    }
+    out.append(indent);
+    out.append(']');
 }
 
-QByteArray endCondition(const engine::EndCondition& e, engine::CurveKind kind, int dimension)
+void endCondition(ChunkedText& out, const engine::EndCondition& e, engine::CurveKind kind, int dimension)
 {
     const bool clamped = e.type == engine::EndCondition::Type::Clamped;
-    QByteArray out = QByteArray("{\"condition\": \"") + (clamped ? "clamped" : "natural") + "\"";
+    out.append(clamped ? "{\"condition\": \"clamped\"" : "{\"condition\": \"natural\"");
     // a natural end keeps a slope the user typed, so switching back to clamped finds it again
     if (kind == engine::CurveKind::Function) {
-        if (clamped || e.slope != 0.0)
-            out += ", \"slope\": " + formatNumber(e.slope);
+        if (clamped || e.slope != 0.0) {
+            out.append(", \"slope\": ");
+            out.number(e.slope);
+        }
     } else if (clamped || !e.derivative.isZero()) {
-        out += ", \"slope\": " + vector(e.derivative, dimension);
+        out.append(", \"slope\": ");
+        vector(out, e.derivative, dimension);
     }
-    return out + "}";
+    out.append('}');
 }
 
-QByteArray curve(const model::CurveData& c)
+void curve(ChunkedText& out, const model::CurveData& c)
 {
     const engine::CurveSpec& s = c.spec;
-    const QByteArray in = "      ";
-    auto line = [&](const char* key, const QByteArray& value) { return in + "\"" + key + "\": " + value + ",\n"; };
-    QByteArray out = "    {\n";
-    out += line("name", quoted(c.name));
-    out += line("kind", quoted(QString::fromLatin1(engine::kindName(s.kind).data())));
-    out += line("closed", s.closed ? "true" : "false");
-    if (s.dimension == 3)
-        out += line("dimension", "3");
-    out += line("parameterization", quoted(QString::fromLatin1(engine::parameterizationName(s.parameterization).data())));
-    out += line("tension", formatNumber(s.tension));
-    out += line("start", endCondition(s.start, s.kind, s.dimension));
-    out += line("end", endCondition(s.end, s.kind, s.dimension));
-    out += line("points", vectorList(s.points, s.dimension, in));
-    if (!s.tangents.empty())
-        out += line("tangents", vectorList(s.tangents, s.dimension, in));
-    if (s.kind == engine::CurveKind::Bezier && !s.nodes.empty()) {
-        QByteArray letters;
-        for (engine::NodeType type : s.nodes)
-            letters += engine::nodeLetter(type);
-        out += line("nodes", '"' + letters + '"');
+    auto key = [&](std::string_view name) {
+        out.append(indent);
+        out.append('"');
+        out.append(name);
+        out.append("\": ");
+    };
+    auto next = [&] { out.append(",\n"); };
+    out.append("    {\n");
+    key("name");
+    quoted(out, c.name);
+    next();
+    key("kind");
+    out.append('"');
+    out.append(engine::kindName(s.kind));
+    out.append('"');
+    next();
+    key("closed");
+    out.append(s.closed ? "true" : "false");
+    next();
+    if (s.dimension == 3) {
+        key("dimension");
+        out.append('3');
+        next();
     }
-    out += line("style", "{\"color\": " + ('"' + colorText(c.style.color) + '"') + ", \"width\": " +
-                             formatNumber(c.style.width) + "}");
-    out += line("visible", c.visible ? "true" : "false");
-    out += in + "\"locked\": " + (c.locked ? "true" : "false") + "\n";
-    return out + "    }";
+    key("parameterization");
+    out.append('"');
+    out.append(engine::parameterizationName(s.parameterization));
+    out.append('"');
+    next();
+    key("tension");
+    out.number(s.tension);
+    next();
+    key("start");
+    endCondition(out, s.start, s.kind, s.dimension);
+    next();
+    key("end");
+    endCondition(out, s.end, s.kind, s.dimension);
+    next();
+    key("points");
+    vectorList(out, s.points, s.dimension);
+    next();
+    if (!s.tangents.empty()) {
+        key("tangents");
+        vectorList(out, s.tangents, s.dimension);
+        next();
+    }
+    if (s.kind == engine::CurveKind::Bezier && !s.nodes.empty()) {
+        key("nodes");
+        out.append('"');
+        for (engine::NodeType type : s.nodes)
+            out.append(engine::nodeLetter(type));
+        out.append('"');
+        next();
+    }
+    key("style");
+    out.append("{\"color\": \"");
+    const QByteArray color = colorText(c.style.color);
+    out.append(std::string_view(color.constData(), std::size_t(color.size())));
+    out.append("\", \"width\": ");
+    out.number(c.style.width);
+    out.append('}');
+    next();
+    key("visible");
+    out.append(c.visible ? "true" : "false");
+    next();
+    key("locked");
+    out.append(c.locked ? "true\n" : "false\n");
+    out.append("    }");
 }
 
 }  // namespace
 
 QByteArray formatNumber(double v)
 {
-    return QByteArray::number(model::canonical(v), 'g', QLocale::FloatingPointShortest);
+    char text[maxNumberText];
+    return QByteArray(text, writeNumber(text, v) - text);
+}
+
+void writeProject(const model::Project& project, ChunkedText& out)
+{
+    out.append("{\n  \"format\": \"curve-designer\",\n  \"version\": ");
+    out.append(std::to_string(supportedVersion));
+    out.append(",\n  \"units\": ");
+    quoted(out, model::unitsName(project.units));
+    out.append(",\n");
+    if (!project.title.isEmpty()) {
+        out.append("  \"title\": ");
+        quoted(out, project.title);
+        out.append(",\n");
+    }
+    out.append("  \"curves\": [");
+    for (std::size_t i = 0; i < project.curves.size(); ++i) {
+        out.append(i == 0 ? "\n" : ",\n");
+        curve(out, project.curves[i]);
+    }
+    out.append(project.curves.empty() ? "]\n}\n" : "\n  ]\n}\n");
+    out.flush();
 }
 
 QByteArray writeProject(const model::Project& project)
 {
-    QByteArray out = "{\n";
-    out += "  \"format\": \"curve-designer\",\n";
-    out += "  \"version\": " + QByteArray::number(supportedVersion) + ",\n";
-    out += "  \"units\": " + quoted(model::unitsName(project.units)) + ",\n";
-    if (!project.title.isEmpty())
-        out += "  \"title\": " + quoted(project.title) + ",\n";
-    out += "  \"curves\": [";
-    for (std::size_t i = 0; i < project.curves.size(); ++i)
-        out += (i == 0 ? "\n" : ",\n") + curve(project.curves[i]);
-    out += project.curves.empty() ? "]\n" : "\n  ]\n";
-    return out + "}\n";
+    return collectText([&project](ChunkedText& out) { writeProject(project, out); });
 }
 
 }  // namespace curves::io

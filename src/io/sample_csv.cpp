@@ -2,10 +2,13 @@
 
 #include "engine/piecewise_curve.h"
 #include "io/project_reader.h"
-#include "io/project_writer.h"
+#include "io/chunked_text.h"
 
 #include <QCoreApplication>
 #include <QFileDevice>
+
+#include <charconv>
+#include <string>
 
 namespace curves::io {
 
@@ -28,28 +31,35 @@ std::optional<Error> writeSamples(const model::Project& project, int perSegment,
     bool threeD = false;
     for (const model::CurveData& c : project.curves)
         threeD = threeD || c.spec.dimension == 3;
-    QByteArray buffer = threeD ? "curve,segment,t,x,y,z\n" : "curve,segment,t,x,y\n";
-    constexpr qsizetype chunk = 1 << 20;
     bool written = true;  // every write checked: a full disk must not pass for a short CSV
-    auto put = [&] {
-        written = written && out.write(buffer) == buffer.size();
-        buffer.clear();
-    };
-    for (std::size_t i = 0; i < project.curves.size() && written; ++i) {
+    ChunkedText text([&](std::string_view chunk) {
+        written = out.write(chunk.data(), qint64(chunk.size())) == qint64(chunk.size());
+        return written;
+    });
+    text.append(threeD ? "curve,segment,t,x,y,z\n" : "curve,segment,t,x,y\n");
+    for (std::size_t i = 0; i < project.curves.size() && !text.failed(); ++i) {
         const engine::BuildResult built = engine::PiecewiseCurve::build(project.curves[i].spec);
         const auto& curve = std::get<engine::PiecewiseCurve>(built);
-        const QByteArray prefix = QByteArray::number(qulonglong(i)) + ',';
+        const std::string prefix = std::to_string(i) + ',';
         curve.forEachSample(perSegment, [&](int segment, double t, const engine::Vec3& p) {
-            buffer += prefix + QByteArray::number(segment) + ',' + formatNumber(t) + ',' + formatNumber(p.x()) + ',' +
-                      formatNumber(p.y());
-            if (threeD)
-                buffer += ',' + formatNumber(p.z());
-            buffer += '\n';
-            if (buffer.size() >= chunk && written)
-                put();
+            char index[16];
+            text.append(prefix);
+            text.append(std::string_view(index, std::size_t(std::to_chars(index, index + sizeof index, segment).ptr - index)));
+            text.append(',');
+            text.number(t);
+            text.append(',');
+            text.number(p.x());
+            text.append(',');
+            text.number(p.y());
+            if (threeD) {
+                text.append(',');
+                text.number(p.z());
+            }
+            text.append('\n');
         });
     }
-    put();
+    text.flush();
+    written = !text.failed();
     if (auto* file = qobject_cast<QFileDevice*>(&out))
         written = file->flush() && written;
     if (!written)

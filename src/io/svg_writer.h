@@ -5,6 +5,7 @@
 // curve's style, the name as id and <title>; optionally a layer with the control points and
 // polygons. 3-D curves are drawn by their x and y.
 
+#include "io/chunked_text.h"
 #include "io/drawing.h"
 
 #include <QByteArray>
@@ -12,5 +13,7 @@
 namespace curves::io {
 
 [[nodiscard]] QByteArray svgDocument(const Drawing& drawing);
+// The same text into `out` as it is made (an export streams it to the file); flushed at the end.
+void writeSvg(const Drawing& drawing, ChunkedText& out);
 
 }  // namespace curves::io

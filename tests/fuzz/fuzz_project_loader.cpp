@@ -1,10 +1,12 @@
 // libFuzzer target for the project loader: any bytes either are refused with a message, or load
 // into a document that builds, samples and exports without a non-finite number, and that saves
 // and loads back to an equal document, saved again to the same bytes. Any other outcome aborts,
-// which libFuzzer reports as a crash (docs/fuzzing.md).
+// which libFuzzer reports as a crash (docs/fuzzing.md). The reader's fast path must agree with
+// the thorough one on every input it accepts.
 
 #include "io/drawing.h"
 #include "io/exporter.h"
+#include "io/project_fast_reader.h"
 #include "io/project_reader.h"
 #include "io/project_writer.h"
 #include "io/sample_csv.h"
@@ -86,7 +88,18 @@ void checkOutputs(const model::Project& project)
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     const QByteArray json = QByteArray::fromRawData(reinterpret_cast<const char*>(data), qsizetype(size));
-    auto first = io::readProject(json, QStringLiteral("fuzz"), fuzzPointLimit);
+    // the fast path accepts only what the thorough reader accepts without a word, and reads it alike
+    const auto fast = io::readWellFormedProject(std::string_view(json.constData(), size), fuzzPointLimit);
+    auto first = io::readProjectThoroughly(json, QStringLiteral("fuzz"), fuzzPointLimit);
+    if (fast) {
+        const auto* thorough = std::get_if<io::LoadedProject>(&first);
+        if (!thorough)
+            fail("the fast path read a file the thorough reader refuses:", std::get<io::Error>(first).text());
+        if (!thorough->warnings.isEmpty())
+            fail("the fast path read a file with warnings:", thorough->warnings.join(QLatin1Char('\n')));
+        if (!(thorough->project == *fast))
+            fail("the fast path read a different document");
+    }
     const auto* loaded = std::get_if<io::LoadedProject>(&first);
     if (!loaded) {
         if (std::get<io::Error>(first).message.isEmpty())

@@ -1,5 +1,6 @@
 foreach(test
         tst_project_io
+        tst_project_fast_reader
         tst_point_text
         tst_svg_path
         tst_dxf_import

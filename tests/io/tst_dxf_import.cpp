@@ -249,6 +249,17 @@ private slots:
         QCOMPARE(d.notes[0].text(), QStringLiteral("INSERT (handle 30) on layer Parts: the block \"NOWHERE\" is not in the file"));
         QCOMPARE(d.notes[1].text(), QStringLiteral("SPLINE (handle 2F) on layer Parts: 5 knots, expected 8 for 4 control points of degree 3; it is left out"));
         QCOMPARE(d.firstError()->kind, io::ImportNote::Kind::Error);
+        // fit points that repeat (found by fuzz_dxf_reader): one point is left out; a closed A, B, A
+        // loses its repeated first point and is the open natural spline A-B, which the engine solves
+        const QByteArray fit = "0\nSPLINE\n5\n40\n8\n0\n70\n9\n71\n3\n72\n0\n73\n0\n74\n3\n";
+        const io::ImportedDrawing one = read(entities(fit + "11\n5\n21\n5\n31\n0\n11\n5\n21\n5\n31\n0\n11\n5\n21\n5\n31\n0\n"));
+        QCOMPARE(one.curves.size(), std::size_t(0));
+        QVERIFY(noteContaining(one, QStringLiteral("fit points are all one point")));
+        const io::ImportedDrawing aba = read(entities(fit + "11\n5\n21\n5\n31\n0\n11\n6\n21\n5\n31\n0\n11\n5\n21\n5\n31\n0\n"));
+        QCOMPARE(aba.curves.size(), std::size_t(1));
+        QCOMPARE(aba.curves.front().spec.points, (std::vector<Vec3>{{5, 5, 0}, {6, 5, 0}}));
+        QVERIFY(!aba.curves.front().spec.closed);
+        QVERIFY(std::holds_alternative<engine::PiecewiseCurve>(engine::PiecewiseCurve::build(aba.curves.front().spec)));
         // a block that inserts itself
         const io::ImportedDrawing loop = read("0\nSECTION\n2\nBLOCKS\n0\nBLOCK\n8\n0\n2\nLOOP\n70\n0\n10\n0\n20\n0\n30\n0\n"
                                               "0\nINSERT\n8\n0\n2\nLOOP\n10\n1\n20\n0\n30\n0\n0\nLINE\n8\n0\n10\n0\n20\n0\n30\n0\n11\n1\n21\n0\n31\n0\n"

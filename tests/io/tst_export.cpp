@@ -26,6 +26,7 @@
 #include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QSet>
 #include <QTest>
 #include <QXmlStreamReader>
 
@@ -250,6 +251,41 @@ private slots:
         const auto b = io::exportedBytes(p, dir.filePath(QStringLiteral("a.dxf")), io::ExportOptions{});
         QVERIFY(std::holds_alternative<QByteArray>(a));
         QCOMPARE(std::get<QByteArray>(a), std::get<QByteArray>(b));
+    }
+
+    // Streamed to the file, an export is the same bytes as in memory; every SPLINE of a piece has
+    // its own handle (the first is written by dxflib, the others from its lines); the dimension
+    // style refers to the text style's handle (dxflib records it only for "Standard").
+    void streamedExportsEqualTheirBytes()
+    {
+        const model::Project p = sampleProject();
+        for (const QString& name : {QStringLiteral("s.svg"), QStringLiteral("s.dxf")}) {
+            const QString path = dir.filePath(name);
+            QVERIFY(!io::exportDrawing(p, path, io::ExportOptions{}));
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            const auto bytes = io::exportedBytes(p, path + QStringLiteral(".again.") + QFileInfo(path).suffix(), io::ExportOptions{});
+            QVERIFY(std::holds_alternative<QByteArray>(bytes));
+            QCOMPARE(f.readAll(), std::get<QByteArray>(bytes));
+        }
+        const QByteArray dxf = exported(p, io::ExportFormat::Dxf);
+        const QList<QByteArray> lines = dxf.split('\n');
+        QSet<QByteArray> handles;
+        int splines = 0;
+        QByteArray styleHandle, dimStyleReference;
+        for (qsizetype i = 0; i + 3 < lines.size(); i += 2) {
+            if (lines[i].trimmed() == "0" && lines[i + 2].trimmed() == "5") {
+                QVERIFY2(!handles.contains(lines[i + 3]), lines[i + 3].constData());
+                handles.insert(lines[i + 3]);
+                splines += lines[i + 1] == "SPLINE" ? 1 : 0;
+                if (lines[i + 1] == "STYLE")  // the record (the table is a TABLE named STYLE)
+                    styleHandle = lines[i + 3];
+            }
+            if (lines[i].trimmed() == "340" && dimStyleReference.isNull())
+                dimStyleReference = lines[i + 1];
+        }
+        QVERIFY(splines > 3);
+        QCOMPARE(dimStyleReference, styleHandle);
     }
 
     void svgIsValidAndRendersLikeTheProgramsOwnPng()

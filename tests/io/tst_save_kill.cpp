@@ -73,6 +73,9 @@ private slots:
             files.removeAll(QFileInfo(path).fileName());
             files.removeAll(QStringLiteral("info.json"));  // a recovery entry's other files
             files.removeAll(QStringLiteral("lock"));
+            // QLockFile's own guard while it removes a dead worker's stale lock: a kill inside that
+            // moment leaves it, and the next QLockFile clears it the same way (seen under ASan)
+            files.removeAll(QStringLiteral("lock.rmlock"));
             return files;
         };
 
@@ -124,7 +127,8 @@ private slots:
                 ++late;
                 window = std::max(1.0, window * 0.8);
             }
-            QCOMPARE(leftOver(), QStringList());  // no temporary file
+            const QStringList left = leftOver();  // no temporary file
+            QVERIFY2(left.isEmpty(), qPrintable(QStringLiteral("kill %1 left %2").arg(k).arg(left.join(QStringLiteral(", ")))));
         }
         qInfo("%s of %d points: %lld ms; after %d kills the file was version A %d times, B %d times "
               "(%d kills before a save ended, %d after)",
