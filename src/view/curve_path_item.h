@@ -48,6 +48,7 @@ public:
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
     static constexpr int segmentsPerChunk = 64;  // small: a local edit repaints little
+    static constexpr int cachedSegments = 4096;  // from this many on, painted through a device pixmap cache
     static constexpr int pointsPerChunk = 64;
 
 private:

@@ -36,7 +36,8 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
                        QObject* parent)
     : QGraphicsScene(parent), m_document(document), m_editor(editor), m_selection(selection)
 {
-    setItemIndexMethod(QGraphicsScene::NoIndex);  // few, large items that move often
+    // a BSP index: a repaint looks up the items it exposes in O(log M) instead of asking all
+    setItemIndexMethod(QGraphicsScene::BspTreeIndex);
     m_handles = new HandlesItem(document, selection, m_projection);
     QGraphicsScene::addItem(m_handles);
     m_marks = new JointMarksItem(document, m_projection);
@@ -65,18 +66,22 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
             cancelGesture();
     });
     connect(&document, &Document::modelReset, this, &CurveScene::rebuildItems);
-    connect(&document, &Document::curveInserted, this, [this](model::CurveId id) {
+    // the stacking follows the rows; only the rows a change shifted are stacked again (an append,
+    // as an import makes thousands of, restacks one item)
+    connect(&document, &Document::curveInserted, this, [this](model::CurveId id, int row) {
         addItem(id);
-        restack();
+        restack(row);
     });
-    connect(&document, &Document::curveRemoved, this, [this](model::CurveId id) {
+    connect(&document, &Document::curveRemoved, this, [this](model::CurveId id, int row) {
         if (auto it = m_items.find(id); it != m_items.end()) {
             delete it->second;
             m_items.erase(it);
         }
-        restack();
+        restack(row);
     });
-    connect(&document, &Document::curveMoved, this, &CurveScene::restack);
+    connect(&document, &Document::curveMoved, this, [this](model::CurveId, int from, int to) {
+        restack(std::min(from, to), std::max(from, to) + 1);
+    });
     // each notification updates exactly what it names: geometry, the polygon, handles, style
     connect(&document, &Document::geometryChanged, this, [this](model::CurveId id, int first, int count) {
         if (CurvePathItem* item = itemOf(id)) {
@@ -169,9 +174,10 @@ void CurveScene::addItem(model::CurveId id)
     m_items.emplace(id, item);
 }
 
-void CurveScene::restack()
+void CurveScene::restack(int first, int last)
 {
-    for (int row = 0; row < m_document.curveCount(); ++row)
+    last = last < 0 ? m_document.curveCount() : std::min(last, m_document.curveCount());
+    for (int row = std::max(first, 0); row < last; ++row)
         if (auto it = m_items.find(m_document.curveAt(row).id); it != m_items.end())
             it->second->setZValue(row);
 }

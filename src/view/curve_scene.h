@@ -155,7 +155,7 @@ private:
     void addItem(model::CurveId id);
     void applyCombScale(double scale);
     void fitCombScale(bool exactly);
-    void restack();
+    void restack(int first = 0, int last = -1);  // z = row for the rows [first, last), -1: to the end
     void onCurrentCurveChanged(model::CurveId id);
     void highlightSelectedCurves();
     void trackCurrentCurve(const QPointF& pos);

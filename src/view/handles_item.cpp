@@ -76,7 +76,8 @@ void HandlesItem::cache(std::size_t first, std::size_t last)
     const bool hermite = c->spec.kind == CurveKind::Hermite;
     for (std::size_t i = first; i <= last && i < points.size(); ++i) {
         m_points[i] = m_view->toScene(points[i]);
-        m_knobs[i] = hermite && i < c->spec.tangents.size() ? tangentKnob(points[i], c->spec.tangents[i], *m_view) : m_points[i];
+        if (hermite)
+            m_knobs[i] = i < c->spec.tangents.size() ? tangentKnob(points[i], c->spec.tangents[i], *m_view) : m_points[i];
     }
 }
 
@@ -85,7 +86,7 @@ void HandlesItem::refresh()
     const model::CurveData* c = data();
     const std::size_t n = c ? c->spec.points.size() : 0;
     m_points.assign(n, QPointF());
-    m_knobs.assign(n, QPointF());
+    m_knobs.assign(c && c->spec.kind == CurveKind::Hermite ? n : 0, QPointF());  // other kinds have none
     QRectF r;
     if (n > 0) {
         cache(0, n - 1);
@@ -108,18 +109,28 @@ void HandlesItem::refreshPoints(int first, int last)
 {
     const model::CurveData* c = data();
     const int n = c ? int(c->spec.points.size()) : 0;
-    if (n != int(m_points.size()) || c->spec.closed) {  // closed curves wrap: simply repaint all
+    // the handle lines reach the neighbours (Bézier controls to their anchors), round the ends of
+    // a closed curve
+    const bool closed = c && c->spec.closed;
+    int lo = first - 2, hi = last + 2;
+    if (!closed) {
+        lo = std::max(0, lo);
+        hi = std::min(n - 1, hi);
+    }
+    if (n != int(m_points.size()) || hi - lo + 1 >= n) {
         refresh();
         return;
     }
-    // the handle lines reach the neighbours (Bézier controls to their anchors)
-    const int lo = std::max(0, first - 2), hi = std::min(n - 1, last + 2);
+    auto at = [n](int i) { return std::size_t(((i % n) + n) % n); };
     QRectF dirty;
+    auto include = [&] {
+        for (int i = lo; i <= hi; ++i)
+            dirty = dirty.united(markerRect(m_points[at(i)])).united(markerRect(m_knobs.empty() ? m_points[at(i)] : m_knobs[at(i)]));
+    };
+    include();
     for (int i = lo; i <= hi; ++i)
-        dirty = dirty.united(markerRect(m_points[std::size_t(i)])).united(markerRect(m_knobs[std::size_t(i)]));
-    cache(std::size_t(lo), std::size_t(hi));
-    for (int i = lo; i <= hi; ++i)
-        dirty = dirty.united(markerRect(m_points[std::size_t(i)])).united(markerRect(m_knobs[std::size_t(i)]));
+        cache(at(i), at(i));
+    include();
     if (!m_bounds.contains(dirty)) {
         refresh();
         return;
@@ -182,14 +193,17 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
     // too many handles in the whole view are not drawn (the decision must not depend on how
     // much of the view this repaint covers, or a partial repaint would draw what a full one hides)
     const QRectF view = painter->worldTransform().inverted().mapRect(QRectF(0, 0, painter->device()->width(), painter->device()->height()));
+    // where each handle is on the canvas: the cached positions (kept in step with every change)
+    const bool cached = m_points.size() == points.size();
+    auto at = [&](std::size_t i) { return cached ? m_points[i] : m_view->toScene(points[i]); };
     int inView = 0;
     for (std::size_t i = 0; i < points.size() && inView <= denseThreshold; ++i)
-        inView += view.contains(m_view->toScene(points[i])) ? 1 : 0;
+        inView += view.contains(at(i)) ? 1 : 0;
     if (inView > denseThreshold)
         return;  // too dense to see or grab: they appear as the zoom makes them usable
     std::vector<int> visible;
     for (std::size_t i = 0; i < points.size(); ++i)
-        if (exposed.contains(m_view->toScene(points[i])))
+        if (exposed.contains(at(i)))
             visible.push_back(int(i));
     painter->setRenderHint(QPainter::Antialiasing);
     // every pen here is cosmetic (its width in pixels): handles have a screen size, and cosmetic
@@ -212,7 +226,7 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
         for (std::size_t i = 0; i < points.size(); ++i)
             if (i % 3 != 0) {
                 const auto anchor = std::size_t(engine::anchorOf(spec, int(i)));
-                drawIfExposed(m_view->toScene(points[i]), m_view->toScene(points[anchor]));
+                drawIfExposed(at(i), at(anchor));
             }
     } else if (spec.kind == CurveKind::Hermite) {
         for (std::size_t i = 0; i < points.size() && i < spec.tangents.size(); ++i)
@@ -221,7 +235,7 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
     const double r = markerPixels * pixel;
     const bool editable = !c->locked;
     for (int i : visible) {
-        const QPointF q = m_view->toScene(points[std::size_t(i)]);
+        const QPointF q = at(std::size_t(i));
         const bool selected = m_selection.isSelected(i);
         const bool hovered = m_hovered && m_hovered->kind == HandleRef::Kind::Point && m_hovered->index == i;
         const double size = hovered ? r * 1.35 : r;

@@ -54,7 +54,7 @@ private:
     // Where each handle was last drawn (scene), so a move repaints where it was and where it is.
     void cache(std::size_t first, std::size_t last);
     [[nodiscard]] QRectF markerRect(const QPointF& at) const;
-    std::vector<QPointF> m_points, m_knobs;
+    std::vector<QPointF> m_points, m_knobs;  // the points and Hermite tangent knobs in the scene (no knobs for other kinds)
 
     const model::Document& m_document;
     const model::Selection& m_selection;

@@ -36,10 +36,10 @@ void MeasureItem::setPixelSize(double sceneUnitsPerPixel)
     m_pixel = sceneUnitsPerPixel;
 }
 
+// Not emptied while hidden: every change of it goes through prepareGeometryChange(), which the
+// scene's BSP index relies on (a showing item would otherwise keep the index's empty rectangle).
 QRectF MeasureItem::boundingRect() const
 {
-    if (!isVisible())
-        return {};
     QRectF r = QRectF(m_readout.from, m_readout.to).normalized();
     r = r.united(m_readout.arc.controlPointRect()).united(m_readout.circle.controlPointRect());
     const double pad = 260.0 * m_pixel;  // the read-out beside the line, in pixels
