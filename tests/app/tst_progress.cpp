@@ -20,6 +20,10 @@
 #include <chrono>
 #include <thread>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 using namespace curves;
 using namespace std::chrono_literals;
 
@@ -43,13 +47,14 @@ struct Gate {
     }
 };
 
-// Large enough to be worth a dialog at a 0 ms delay, small enough for the sanitizer build.
-QString writeLargeProject(const QTemporaryDir& dir)
+// Large enough to be worth a dialog at a 0 ms delay, small enough for the sanitizer build; an
+// export must take long enough (tens of milliseconds) for its dialog to be up before it ends.
+QString writeLargeProject(const QTemporaryDir& dir, int points = 5'000)
 {
     model::Project p;
     model::CurveData c;
     c.spec.kind = engine::CurveKind::CatmullRom;
-    for (int i = 0; i < 5'000; ++i)
+    for (int i = 0; i < points; ++i)
         c.spec.points.emplace_back(i * 0.01, (i % 13) * 0.1, 0.0);
     p.curves.push_back(c);
     const QString path = dir.filePath(QStringLiteral("large.curves"));
@@ -119,12 +124,25 @@ private slots:
         QTemporaryDir dir;
         const QString large = writeLargeProject(dir);
         QVERIFY(!large.isEmpty());
+        // a file that takes as long to read as the test wants (loading a real one is too quick
+        // to race): a named pipe, whose writer comes after the Cancel
+        const QByteArray pipe = QFile::encodeName(dir.filePath(QStringLiteral("slow.curves")));
+        QCOMPARE(::mkfifo(pipe.constData(), 0600), 0);
         auto w = test::shownWindow();
         QVERIFY(w && test::openExample(*w, QStringLiteral("chapter-cubic.curves")));
         const model::Project before = w->document().project();
         app::setProgressDelay(0ms);
         test::whenModal(isProgress, [](QWidget* d) { d->findChild<QPushButton*>()->click(); });
-        QVERIFY(!w->openFile(large));
+        QVERIFY(!w->openFile(QFile::decodeName(pipe)));
+        // the abandoned read ends (an empty file; its result is dropped)
+        int writer = -1;
+        for (int attempt = 0; writer < 0 && attempt < 5000; ++attempt) {
+            writer = ::open(pipe.constData(), O_WRONLY | O_NONBLOCK);  // fails until the reader waits
+            if (writer < 0)
+                std::this_thread::sleep_for(1ms);
+        }
+        QVERIFY(writer >= 0);
+        ::close(writer);
         QCOMPARE(w->document().project(), before);
         QVERIFY(w->statusBar()->currentMessage().contains(QStringLiteral("cancelled")));
         // and without Cancel it opens
@@ -136,7 +154,7 @@ private slots:
     void cancellingAnExportWritesNothing()
     {
         QTemporaryDir dir;
-        const QString large = writeLargeProject(dir);
+        const QString large = writeLargeProject(dir, 200'000);
         auto w = test::shownWindow();
         QVERIFY(w && w->openFile(large));
         const QString target = dir.filePath(QStringLiteral("out.svg"));
