@@ -89,4 +89,4 @@ BENCHMARK(BM_Flatten)->Name("flatten/engine")->Apply(sizes);
 
 }  // namespace curves::bench
 
-BENCHMARK_MAIN();
+

@@ -7,7 +7,12 @@
 #include <benchmark/benchmark.h>
 
 #if CURVES_HAVE_GSL
+#include "engine/piecewise_curve.h"
+
 #include <gsl/gsl_interp.h>
+
+#include <algorithm>
+#include <chrono>
 
 namespace curves::bench {
 
@@ -48,6 +53,61 @@ void gslSolve(benchmark::State& state, bool closed)
     gsl_interp_free(iy);
     state.SetItemsProcessed(state.iterations() * state.range(0));
 }
+
+// The ratio taken so it can be trusted on a shared machine: each iteration times one engine
+// re-solve and one GSL init back to back (their order alternating), so both see the same machine
+// state, and the counters give the median of the per-pair ratios and their spread (10th and 90th
+// percentiles). The reported time is the engine's.
+void interleaved(benchmark::State& state, bool closed)
+{
+    const engine::CurveSpec spec = naturalSpec(int(state.range(0)), closed);
+    engine::PiecewiseCurve curve = std::get<engine::PiecewiseCurve>(engine::PiecewiseCurve::build(spec));
+    const int last = int(spec.points.size()) - 1;
+    const Coordinates c = split(spec.points, closed);
+    const gsl_interp_type* type = closed ? gsl_interp_cspline_periodic : gsl_interp_cspline;
+    gsl_interp* ix = gsl_interp_alloc(type, c.x.size());
+    gsl_interp* iy = gsl_interp_alloc(type, c.y.size());
+    using Clock = std::chrono::steady_clock;
+    auto engineSolve = [&] {
+        const auto t0 = Clock::now();
+        curve = std::get<engine::PiecewiseCurve>(engine::PiecewiseCurve::rebuild(std::move(curve), spec, 0, last).curve);
+        benchmark::DoNotOptimize(curve.bezier().data());
+        return std::chrono::duration<double>(Clock::now() - t0).count();
+    };
+    auto gslInit = [&] {
+        const auto t0 = Clock::now();
+        const std::vector<double> u = chordalKnots(spec.points, closed);
+        gsl_interp_init(ix, u.data(), c.x.data(), c.x.size());
+        gsl_interp_init(iy, u.data(), c.y.data(), c.y.size());
+        benchmark::ClobberMemory();
+        return std::chrono::duration<double>(Clock::now() - t0).count();
+    };
+    std::vector<double> ratios;
+    bool engineFirst = true;
+    for (auto _ : state) {
+        double ours = 0.0, theirs = 0.0;
+        if (engineFirst) {
+            ours = engineSolve();
+            theirs = gslInit();
+        } else {
+            theirs = gslInit();
+            ours = engineSolve();
+        }
+        engineFirst = !engineFirst;
+        ratios.push_back(ours / theirs);
+        state.SetIterationTime(ours);
+    }
+    gsl_interp_free(ix);
+    gsl_interp_free(iy);
+    std::sort(ratios.begin(), ratios.end());
+    auto at = [&](double q) { return ratios.empty() ? 0.0 : ratios[std::size_t(q * double(ratios.size() - 1))]; };
+    state.counters["ratio"] = at(0.5);
+    state.counters["ratio_p10"] = at(0.1);
+    state.counters["ratio_p90"] = at(0.9);
+}
+
+void BM_RatioOpen(benchmark::State& state) { interleaved(state, false); }
+void BM_RatioClosed(benchmark::State& state) { interleaved(state, true); }
 
 void BM_GslOpen(benchmark::State& state) { gslSolve(state, false); }
 void BM_GslClosed(benchmark::State& state) { gslSolve(state, true); }
@@ -94,6 +154,8 @@ void sizes(benchmark::internal::Benchmark* b)
 BENCHMARK(BM_GslOpen)->Name("natural_open_solve/gsl")->Apply(sizes);
 BENCHMARK(BM_GslClosed)->Name("natural_closed_solve/gsl")->Apply(sizes);
 BENCHMARK(BM_GslEval)->Name("eval/gsl")->Apply(sizes);
+BENCHMARK(BM_RatioOpen)->Name("natural_open_solve/ratio")->Apply(sizes)->UseManualTime();
+BENCHMARK(BM_RatioClosed)->Name("natural_closed_solve/ratio")->Apply(sizes)->UseManualTime();
 
 }  // namespace curves::bench
 

@@ -14,6 +14,21 @@ endforeach()
 install(FILES curvedesigner.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/curvedesigner/examples
         FILES_MATCHING PATTERN "*.curves")
+# the 100,000-point example (a digitised outline, docs/performance.md): 3 MB, so made by a script
+# at build time rather than kept in the repository or compiled into the program
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(LARGE_EXAMPLE ${PROJECT_BINARY_DIR}/examples/large-outline.curves)
+add_custom_command(OUTPUT ${LARGE_EXAMPLE}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/examples
+    COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/make_large_example.py ${LARGE_EXAMPLE}
+    DEPENDS ${PROJECT_SOURCE_DIR}/tools/make_large_example.py
+    COMMENT "Making the 100,000-point example project")
+add_custom_target(large_example ALL DEPENDS ${LARGE_EXAMPLE})
+install(FILES ${LARGE_EXAMPLE} DESTINATION ${CMAKE_INSTALL_DATADIR}/curvedesigner/examples)
+if(BUILD_TESTING)  # it loads, solves and exports, as the command line does it
+    add_test(NAME large_example_exports
+             COMMAND curvedesigner --export ${PROJECT_BINARY_DIR}/examples/large-outline.dxf --dxf-curves curve ${LARGE_EXAMPLE})
+endif()
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/file-format.md ${PROJECT_SOURCE_DIR}/docs/engine.md
         ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/resources/schema/curve-designer.schema.json DESTINATION ${CMAKE_INSTALL_DATADIR}/curvedesigner)
