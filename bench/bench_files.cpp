@@ -1,10 +1,13 @@
 // Writing files of a large drawing (issue 14): a save, each export and the command line's samples
 // of one natural spline of N points, to a temporary folder, the disk's sync included. The counter
-// peak_per_written_byte is the most the work adds to the process's memory, over the file's size.
+// peak_per_written_byte is the most the work adds to the process's memory, over the file's size;
+// for exports, writer_peak_per_written_byte leaves out what solving the curves for the drawing
+// takes by itself (the window holds its solved curves anyway), so it is the writer's own cost.
 
 #include "bench_memory.h"
 #include "bench_projects.h"
 
+#include "io/drawing.h"
 #include "io/exporter.h"
 #include "io/project_file.h"
 #include "io/sample_csv.h"
@@ -14,13 +17,15 @@
 #include <QFile>
 #include <QFileInfo>
 
+#include <algorithm>
 #include <functional>
 
 namespace curves::bench {
 
 namespace {
 
-void writeCase(benchmark::State& state, const QString& path, const std::function<bool()>& write)
+void writeCase(benchmark::State& state, const QString& path, const std::function<bool()>& write,
+               const std::function<void()>& solveAlone = {})
 {
     for (auto _ : state) {
         if (!write()) {
@@ -30,7 +35,10 @@ void writeCase(benchmark::State& state, const QString& path, const std::function
     }
     const double written = double(QFileInfo(path).size());
     state.counters["MB_written"] = written / 1e6;
-    state.counters["peak_per_written_byte"] = double(peakExtraBytes([&] { (void)write(); })) / written;
+    const double peak = double(peakExtraBytes([&] { (void)write(); }));
+    state.counters["peak_per_written_byte"] = peak / written;
+    if (solveAlone)
+        state.counters["writer_peak_per_written_byte"] = std::max(0.0, peak - double(peakExtraBytes(solveAlone))) / written;
 }
 
 const model::Project& drawing(int n)
@@ -53,7 +61,9 @@ void BM_Export(benchmark::State& state, const char* suffix)
 {
     const model::Project& project = drawing(int(state.range(0)));
     const QString path = outputPath(QStringLiteral("export.") + QLatin1String(suffix));
-    writeCase(state, path, [&] { return !io::exportDrawing(project, path, io::ExportOptions{}); });
+    writeCase(
+        state, path, [&] { return !io::exportDrawing(project, path, io::ExportOptions{}); },
+        [&] { benchmark::DoNotOptimize(io::collectDrawing(project, io::ExportOptions{})); });
 }
 
 void BM_SampleCsv(benchmark::State& state)

@@ -80,6 +80,8 @@ public:
 
     // The drawing geometry in curve order: one piece per segment when exact.
     [[nodiscard]] const std::vector<CubicBezier>& bezier() const noexcept { return m_bezier; }
+    // The pieces taken out of a curve that is done with (an export keeps no second copy).
+    [[nodiscard]] std::vector<CubicBezier> releaseBezier() && noexcept { return std::move(m_bezier); }
     // The pieces that draw one segment.
     [[nodiscard]] std::span<const CubicBezier> segmentPieces(int segment) const;
 

@@ -10,6 +10,7 @@ add_library(curves_io STATIC
     number_text.cpp
     json_syntax_error.cpp
     painted_drawing.cpp
+    pdf_writer.cpp
     point_text.cpp
     project_fast_reader.cpp
     project_file.cpp
@@ -27,5 +28,6 @@ add_library(curves::io ALIAS curves_io)
 target_include_directories(curves_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)  # Debian: libdxflib-dev
-target_link_libraries(curves_io PUBLIC curves::model PRIVATE PkgConfig::DXFLIB curves_warnings)
+find_package(ZLIB REQUIRED)  # Debian: zlib1g-dev; the PDF writer's deflate
+target_link_libraries(curves_io PUBLIC curves::model PRIVATE PkgConfig::DXFLIB ZLIB::ZLIB curves_warnings)
 target_compile_definitions(curves_io PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)

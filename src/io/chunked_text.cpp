@@ -11,6 +11,7 @@ bool ChunkedText::flush()
 {
     if (!m_failed && !m_buffer.empty())
         m_failed = !m_sink(m_buffer);
+    m_passed += m_buffer.size();
     m_buffer.clear();
     return !m_failed;
 }

@@ -56,11 +56,14 @@ public:
     // Passes on what is buffered; false if the sink has refused a chunk.
     bool flush();
     [[nodiscard]] bool failed() const noexcept { return m_failed; }
+    // Bytes appended so far, passed on or buffered (a PDF's cross-reference table needs offsets).
+    [[nodiscard]] std::size_t size() const noexcept { return m_passed + m_buffer.size(); }
 
 private:
     Sink m_sink;
     std::size_t m_chunkBytes;
     std::string m_buffer;
+    std::size_t m_passed = 0;
     bool m_failed = false;
 };
 

@@ -33,23 +33,26 @@ Drawing collectDrawing(const model::Project& project, const ExportOptions& optio
                              std::find(options.selected.begin(), options.selected.end(), c.id) != options.selected.end());
         if (!chosen)
             continue;
-        const engine::BuildResult built = engine::PiecewiseCurve::build(c.spec);
-        const auto* curve = std::get_if<engine::PiecewiseCurve>(&built);
+        engine::BuildResult built = engine::PiecewiseCurve::build(c.spec);
+        auto* curve = std::get_if<engine::PiecewiseCurve>(&built);
         if (!curve || curve->bezier().empty()) {
             const auto* e = std::get_if<engine::SpecError>(&built);
             d.notes << tr("%1 is left out: %2").arg(c.name, e ? QString::fromStdString(e->describe()) : tr("it has no segments"));
             continue;
         }
         DrawnCurve drawn{c.name, c.style.color, c.style.width, c.spec.closed, curve->isExact(), curve->approximationError(),
-                         curve->bezier(), options.controlPoints ? c.spec.points : std::vector<engine::Vec3>{}};
+                         {}, options.controlPoints ? c.spec.points : std::vector<engine::Vec3>{}};
         if (projected) {
-            drawn.pieces = engine::viewed(drawn.pieces, orientation);
+            drawn.pieces = engine::viewed(curve->bezier(), orientation);
             drawn.controlPoints = engine::viewed(drawn.controlPoints, orientation);
+            bounds.include(engine::boundingBox(drawn.pieces));
+        } else {
+            bounds.include(engine::boundingBox(*curve));
+            drawn.pieces = std::move(*curve).releaseBezier();  // the built curve is done with: no copy
         }
         if (!drawn.exact)
             d.notes << tr("%1 is a polynomial of degree above 3, exported as cubic pieces within %2 %3 of it")
                            .arg(c.name).arg(drawn.approximationError, 0, 'g', 3).arg(model::unitsName(project.units));
-        bounds.include(projected ? engine::boundingBox(drawn.pieces) : engine::boundingBox(*curve));
         bounds.include(engine::boundingBox(std::span<const engine::Vec3>(drawn.controlPoints)));
         widest = std::max(widest, c.style.width);
         d.curves.push_back(std::move(drawn));

@@ -2,6 +2,7 @@
 
 #include "io/dxf_writer.h"
 #include "io/painted_drawing.h"
+#include "io/pdf_writer.h"
 #include "io/project_file.h"
 #include "io/svg_writer.h"
 
@@ -35,7 +36,7 @@ QString formatSuffix(ExportFormat format)
 
 bool needsGui(ExportFormat format)
 {
-    return format == ExportFormat::Pdf || format == ExportFormat::Png;
+    return format == ExportFormat::Png;  // PDF is written by io/pdf_writer, not painted
 }
 
 std::variant<QByteArray, Error> exportBytes(const Drawing& drawing, ExportFormat format, const ExportOptions& options,
@@ -102,11 +103,17 @@ std::optional<Error> exportDrawing(const model::Project& project, const QString&
     if (const auto* e = std::get_if<Error>(&prepared))
         return *e;
     const Prepared& p = std::get<Prepared>(prepared);
-    // the text formats stream to the file: never a second copy of a large drawing in memory
+    // SVG, DXF and PDF stream to the file: never a second copy of a large drawing in memory
     if (p.format == ExportFormat::Svg)
         return writeFileAtomically(target, [&p](ChunkedText& out) { writeSvg(p.drawing, out); });
     if (p.format == ExportFormat::Dxf)
         return writeFileAtomically(target, [&p](ChunkedText& out) { writeDxf(p.drawing, p.options, out); });
+    if (p.format == ExportFormat::Pdf) {
+        const auto page = pdfPage(p.drawing, p.options, target);
+        if (const auto* e = std::get_if<Error>(&page))
+            return *e;
+        return writeFileAtomically(target, [&](ChunkedText& out) { writePdf(p.drawing, std::get<PdfPage>(page), out); });
+    }
     auto bytes = exportBytes(p.drawing, p.format, p.options, target);
     if (const auto* e = std::get_if<Error>(&bytes))
         return *e;

@@ -6,11 +6,8 @@
 #include <QCoreApplication>
 #include <QImage>
 #include <QImageWriter>
-#include <QPageLayout>
-#include <QPageSize>
 #include <QPainter>
 #include <QPainterPath>
-#include <QPdfWriter>
 
 #include <cmath>
 
@@ -77,35 +74,6 @@ Placement placeOnPage(const Drawing& d, const QRectF& area, double dotsPerMm, bo
     const double scale = fitToPage ? std::min(area.width() / w, area.height() / h)
                                    : dotsPerMm * model::millimetresPerUnit(d.units);
     return {scale, area.center() - QPointF(w, h) * (scale / 2.0)};
-}
-
-std::variant<QByteArray, Error> pdfDocument(const Drawing& d, const ExportOptions& o, const QString& target)
-{
-    QByteArray bytes;
-    QBuffer buffer(&bytes);
-    buffer.open(QIODevice::WriteOnly);
-    QPdfWriter pdf(&buffer);
-    pdf.setResolution(1200);
-    pdf.setCreator(QStringLiteral("Curve Designer"));
-    pdf.setTitle(d.title);
-    const double unit = model::millimetresPerUnit(d.units);
-    QSizeF page = pageSizeMm(o.page, o.landscape);
-    if (o.page == ExportOptions::Page::Drawing)  // the drawing's own size, with the margins around it
-        page = QSizeF(std::max(d.width() * unit, 1.0) + 2 * o.marginMm, std::max(d.height() * unit, 1.0) + 2 * o.marginMm);
-    const QPageLayout layout(QPageSize(page, QPageSize::Millimeter, QString(), QPageSize::ExactMatch),
-                             QPageLayout::Portrait, QMarginsF(o.marginMm, o.marginMm, o.marginMm, o.marginMm),
-                             QPageLayout::Millimeter);
-    if (!pdf.setPageLayout(layout))
-        return Error{target, QString(), tr("the page does not fit its margins")};
-    QPainter painter(&pdf);
-    if (!painter.isActive())
-        return Error{target, QString(), tr("the PDF could not be started")};
-    const QRectF area = pdf.pageLayout().paintRectPixels(pdf.resolution());
-    const QRectF local(0, 0, area.width(), area.height());  // the painter starts at the margins
-    const bool fit = o.fitToPage && o.page != ExportOptions::Page::Drawing;
-    paintDrawing(painter, d, placeOnPage(d, local, pdf.resolution() / 25.4, fit));
-    painter.end();
-    return bytes;
 }
 
 std::variant<QByteArray, Error> pngImage(const Drawing& d, const ExportOptions& o, const QString& target)

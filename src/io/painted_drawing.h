@@ -1,7 +1,8 @@
 #pragma once
-// The drawing through QPainter: PDF (vector paths, QPdfWriter), PNG, and printing all paint with
-// paintDrawing(), so the three agree. Device coordinates put the drawing's top-left corner
-// (minX, maxY) at `origin`, with `scale` device units per document unit and y pointing down.
+// The drawing through QPainter: PNG and printing paint with paintDrawing(), so they agree (the
+// PDF export, io/pdf_writer, writes the same drawing itself). Device coordinates put the
+// drawing's top-left corner (minX, maxY) at `origin`, with `scale` device units per document
+// unit and y pointing down.
 
 #include "io/drawing.h"
 #include "io/io_error.h"
@@ -26,8 +27,6 @@ void paintDrawing(QPainter& painter, const Drawing& drawing, const Placement& pl
 // The placement inside `area` (device units): true size at `dotsPerMm`, centred, or fitted.
 [[nodiscard]] Placement placeOnPage(const Drawing& drawing, const QRectF& area, double dotsPerMm, bool fitToPage);
 
-[[nodiscard]] std::variant<QByteArray, Error> pdfDocument(const Drawing& drawing, const ExportOptions& options,
-                                                          const QString& target);
 [[nodiscard]] std::variant<QByteArray, Error> pngImage(const Drawing& drawing, const ExportOptions& options,
                                                        const QString& target);
 

@@ -79,7 +79,7 @@ void checkOutputs(const model::Project& project)
         if (!std::isfinite(c.width))
             fail("an exported width is not finite in", c.name);
     }
-    for (const io::ExportFormat format : {io::ExportFormat::Svg, io::ExportFormat::Dxf})
+    for (const io::ExportFormat format : {io::ExportFormat::Svg, io::ExportFormat::Dxf, io::ExportFormat::Pdf})
         (void)io::exportBytes(drawing, format, options, QStringLiteral("fuzz.") + io::formatSuffix(format));
 }
 

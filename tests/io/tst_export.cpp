@@ -259,7 +259,7 @@ private slots:
     void streamedExportsEqualTheirBytes()
     {
         const model::Project p = sampleProject();
-        for (const QString& name : {QStringLiteral("s.svg"), QStringLiteral("s.dxf")}) {
+        for (const QString& name : {QStringLiteral("s.svg"), QStringLiteral("s.dxf"), QStringLiteral("s.pdf")}) {
             const QString path = dir.filePath(name);
             QVERIFY(!io::exportDrawing(p, path, io::ExportOptions{}));
             QFile f(path);
@@ -368,6 +368,68 @@ private slots:
         o = {};
         QVERIFY(write(pdfPath, exported(p, io::ExportFormat::Pdf, o)));
         QVERIFY(pageSizeIs(pdfPath, 121 / 25.4 * 72, 21 / 25.4 * 72));  // (100 + 1 + 20) x (1 + 20) mm
+    }
+
+    // The PDF is written by our own writer: poppler reads it without a complaint, shows its title
+    // in any script, and renders it as the program paints its PNG (the same strokes, control
+    // points and colours, a translucent curve lighter), at the drawing's own size.
+    void pdfRendersLikeTheProgramsOwnPng()
+    {
+        model::Project p = sampleProject();
+        p.title = QStringLiteral("Ω curves 🌀 «test»");
+        p.curves[2].style.color.setAlpha(128);
+        io::ExportOptions o;
+        o.controlPoints = true;
+        o.marginMm = 0;
+        o.dpi = 200;
+        const QString pdfPath = dir.filePath(QStringLiteral("painted.pdf"));
+        QVERIFY(write(pdfPath, exported(p, io::ExportFormat::Pdf, o)));
+        QProcess info;
+        info.start(tool(QStringLiteral("pdfinfo"), "poppler-utils"), {pdfPath});
+        QVERIFY(info.waitForFinished(60000));
+        QCOMPARE(info.readAllStandardError(), QByteArray());  // no syntax error, no rebuilt xref
+        const QString infoText = QString::fromUtf8(info.readAllStandardOutput());
+        QVERIFY2(infoText.contains(QRegularExpression(QStringLiteral("Title: +Ω curves 🌀 «test»\n"))), qPrintable(infoText));
+        QVERIFY2(infoText.contains(QRegularExpression(QStringLiteral("Creator: +Curve Designer\n"))), qPrintable(infoText));
+        run(tool(QStringLiteral("pdftoppm"), "poppler-utils"),
+            {QStringLiteral("-png"), QStringLiteral("-r"), QStringLiteral("200"), QStringLiteral("-singlefile"), pdfPath,
+             dir.filePath(QStringLiteral("painted"))});
+        const QImage theirs = QImage(dir.filePath(QStringLiteral("painted.png"))).convertToFormat(QImage::Format_ARGB32);
+        QImage ours = QImage::fromData(exported(p, io::ExportFormat::Png, o)).convertToFormat(QImage::Format_ARGB32);
+        QVERIFY(!ours.isNull() && !theirs.isNull());
+        QVERIFY2(std::abs(ours.width() - theirs.width()) <= 1 && std::abs(ours.height() - theirs.height()) <= 1,
+                 qPrintable(QStringLiteral("%1x%2 vs %3x%4").arg(ours.width()).arg(ours.height()).arg(theirs.width()).arg(theirs.height())));
+        // the curves, coloured, pixel by pixel; the grey control layer (thin lines that poppler
+        // draws a pixel wide at the least, darker than Qt's anti-aliasing) by its presence
+        auto coloured = [](QRgb c) { return ink(c) && std::max({qRed(c), qGreen(c), qBlue(c)}) - std::min({qRed(c), qGreen(c), qBlue(c)}) > 40; };
+        auto grey = [](QRgb c) { return qGray(c) < 235 && std::max({qRed(c), qGreen(c), qBlue(c)}) - std::min({qRed(c), qGreen(c), qBlue(c)}) < 12; };
+        const int w = std::min(ours.width(), theirs.width()), h = std::min(ours.height(), theirs.height());
+        long inkOurs = 0, mismatched = 0, both = 0, greyOurs = 0, greyTheirs = 0;
+        double colourDifference = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const QRgb a = ours.pixel(x, y), b = theirs.pixel(x, y);
+                inkOurs += coloured(a);
+                mismatched += coloured(a) != coloured(b);
+                greyOurs += grey(a);
+                greyTheirs += grey(b);
+                if (coloured(a) && coloured(b)) {
+                    ++both;
+                    colourDifference += std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b));
+                }
+            }
+        QVERIFY(inkOurs > 2000);
+        qInfo("%ld of %ld coloured pixels differ from poppler's rendering, mean colour difference %.1f; grey %ld and %ld", mismatched,
+              inkOurs, colourDifference / std::max(both, 1L), greyOurs, greyTheirs);
+        QVERIFY2(mismatched < inkOurs / 20, qPrintable(QStringLiteral("%1 of %2 ink pixels differ").arg(mismatched).arg(inkOurs)));
+        QVERIFY2(colourDifference / std::max(both, 1L) < 45, "the colours differ");  // anti-aliasing, sums of three channels
+        QVERIFY(greyOurs > 1000 && greyTheirs > greyOurs / 2 && greyTheirs < greyOurs * 2);
+        // margins that leave no room on the page are refused by name
+        o.page = io::ExportOptions::Page::A3;
+        o.marginMm = 150;  // more than half of 297 mm
+        const auto refused = io::exportBytes(io::collectDrawing(p, o), io::ExportFormat::Pdf, o, QStringLiteral("m.pdf"));
+        QVERIFY(std::holds_alternative<io::Error>(refused));
+        QCOMPARE(std::get<io::Error>(refused).text(), QStringLiteral("m.pdf: the page does not fit its margins"));
     }
 
     // Every way of writing curves to DXF, read back by ezdxf: one SPLINE per curve (knots of
