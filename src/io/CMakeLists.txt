@@ -28,6 +28,6 @@ add_library(curves::io ALIAS curves_io)
 target_include_directories(curves_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET dxflib)  # Debian: libdxflib-dev
-find_package(ZLIB REQUIRED)  # Debian: zlib1g-dev; the PDF writer's deflate
-target_link_libraries(curves_io PUBLIC curves::model PRIVATE PkgConfig::DXFLIB ZLIB::ZLIB curves_warnings)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # Debian: libdeflate-dev; the PDF writer's compression
+target_link_libraries(curves_io PUBLIC curves::model PRIVATE PkgConfig::DXFLIB PkgConfig::LIBDEFLATE curves_warnings)
 target_compile_definitions(curves_io PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)

@@ -4,7 +4,7 @@
 
 #include <QCoreApplication>
 
-#include <zlib.h>
+#include <libdeflate.h>
 
 #include <algorithm>
 #include <charconv>
@@ -50,78 +50,111 @@ char* writeFixed(char* out, double v)
     return out;
 }
 
-// A content stream's text, deflated as it is made and passed on to `out`.
-class DeflatedStream {
-public:
-    explicit DeflatedStream(ChunkedText& out)
-        : m_out(out), m_text([this](std::string_view chunk) { return deflate(chunk, Z_NO_FLUSH); })
-    {
-        m_ok = deflateInit(&m_z, Z_BEST_SPEED) == Z_OK;  // level 1: several times faster than 6, 10% larger
-    }
-    ~DeflatedStream() { deflateEnd(&m_z); }
-    DeflatedStream(const DeflatedStream&) = delete;
-    DeflatedStream& operator=(const DeflatedStream&) = delete;
+std::string fixed(double v)
+{
+    char buffer[32];
+    return std::string(buffer, writeFixed(buffer, v));
+}
 
-    ChunkedText& text() { return m_text; }
-    void number(double v)
+// Numbered objects and where each begins in the file, for the cross-reference table.
+class Objects {
+public:
+    explicit Objects(ChunkedText& out) : m_out(out) {}
+    [[nodiscard]] int reserve()
     {
-        char buffer[32];
-        m_text.append(std::string_view(buffer, std::size_t(writeFixed(buffer, v) - buffer)));
+        m_offsets.push_back(0);
+        return int(m_offsets.size());
     }
-    void numbers(double a, double b, std::string_view op)  // "a b op\n"
+    void begin(int number)  // "N 0 obj\n"
     {
-        char buffer[80];
-        char* p = writeFixed(buffer, a);
-        *p++ = ' ';
-        p = writeFixed(p, b);
-        *p++ = ' ';
-        p = std::copy(op.begin(), op.end(), p);
-        *p++ = '\n';
-        m_text.append(std::string_view(buffer, std::size_t(p - buffer)));
+        m_offsets[std::size_t(number - 1)] = m_out.size();
+        append(std::to_string(number) + " 0 obj\n");
     }
-    void curveTo(double x1, double y1, double x2, double y2, double x3, double y3)  // "... c\n"
+    void write(int number, const std::string& dictionary)
     {
-        char buffer[160];
-        char* p = buffer;
-        for (const double v : {x1, y1, x2, y2, x3, y3}) {
+        begin(number);
+        append(dictionary + "\nendobj\n");
+    }
+    void append(const std::string& text) { m_out.append(std::string_view(text)); }
+    [[nodiscard]] const std::vector<std::size_t>& offsets() const { return m_offsets; }
+
+private:
+    ChunkedText& m_out;
+    std::vector<std::size_t> m_offsets;
+};
+
+// The page's content, made line by line and cut at line ends into streams of about a mebibyte,
+// each deflated by libdeflate and written as soon as it is full: PDF reads an array of content
+// streams as their concatenation, so nothing larger than one of them is ever held.
+class ContentStreams {
+public:
+    explicit ContentStreams(Objects& objects) : m_objects(objects)
+    {
+        m_text.reserve(chunkBytes + 4096);
+    }
+    ~ContentStreams() { libdeflate_free_compressor(m_compressor); }
+    ContentStreams(const ContentStreams&) = delete;
+    ContentStreams& operator=(const ContentStreams&) = delete;
+
+    void op(std::initializer_list<double> operands, std::string_view name)  // "1 2 m\n"
+    {
+        const std::size_t at = m_text.size();
+        m_text.resize(at + operands.size() * 26 + name.size() + 1);
+        char* p = m_text.data() + at;
+        for (const double v : operands) {
             p = writeFixed(p, v);
             *p++ = ' ';
         }
-        *p++ = 'c';
+        p = std::copy(name.begin(), name.end(), p);
         *p++ = '\n';
-        m_text.append(std::string_view(buffer, std::size_t(p - buffer)));
+        m_text.resize(std::size_t(p - m_text.data()));
+        endLine();
     }
-    // Ends the stream; false if zlib failed (the output's own failures are the caller's to see).
-    bool finish()
+    void line(std::string_view text)  // whole lines, each ending in '\n'
     {
-        m_text.flush();
-        return deflate({}, Z_FINISH);
+        m_text.append(text);
+        endLine();
     }
+    void finish() { writeStream(); }  // what is left
+    // The streams' object numbers, in order.
+    [[nodiscard]] const std::vector<int>& streams() const { return m_streams; }
 
 private:
-    bool deflate(std::string_view in, int flush)
+    static constexpr std::size_t chunkBytes = std::size_t(1) << 20;
+
+    void endLine()
     {
-        if (!m_ok)
-            return false;
-        m_z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
-        m_z.avail_in = uInt(in.size());
-        int status = Z_OK;
-        do {
-            m_z.next_out = m_buffer;
-            m_z.avail_out = sizeof m_buffer;
-            status = ::deflate(&m_z, flush);
-            if (status == Z_STREAM_ERROR)
-                return m_ok = false;
-            m_out.append(std::string_view(reinterpret_cast<const char*>(m_buffer), sizeof m_buffer - m_z.avail_out));
-        } while (m_z.avail_out == 0 || (flush == Z_FINISH && status != Z_STREAM_END));
-        return true;
+        if (m_text.size() >= chunkBytes)
+            writeStream();
+    }
+    void writeStream()
+    {
+        if (m_text.empty())
+            return;
+        if (!m_compressor)  // level 1: a third of zlib's time at its own fastest, the same size
+            m_compressor = libdeflate_alloc_compressor(1);
+        m_deflated.resize(m_compressor ? libdeflate_zlib_compress_bound(m_compressor, m_text.size()) : 0);
+        const std::size_t length =
+            m_compressor ? libdeflate_zlib_compress(m_compressor, m_text.data(), m_text.size(), m_deflated.data(), m_deflated.size()) : 0;
+        const int number = m_objects.reserve();
+        m_streams.push_back(number);
+        m_objects.begin(number);
+        if (length > 0) {
+            m_objects.append("<< /Length " + std::to_string(length) + " /Filter /FlateDecode >>\nstream\n");
+            m_objects.append(std::string(m_deflated.data(), length));
+        } else {  // no memory for the compressor: the text as it is, still a valid file
+            m_objects.append("<< /Length " + std::to_string(m_text.size()) + " >>\nstream\n");
+            m_objects.append(m_text);
+        }
+        m_objects.append("\nendstream\nendobj\n");
+        m_text.clear();
     }
 
-    ChunkedText& m_out;
-    ChunkedText m_text;
-    z_stream m_z{};
-    unsigned char m_buffer[1 << 16];
-    bool m_ok = false;
+    Objects& m_objects;
+    std::string m_text;
+    std::vector<char> m_deflated;
+    libdeflate_compressor* m_compressor = nullptr;
+    std::vector<int> m_streams;
 };
 
 // A text string as PDF reads any script: UTF-16BE with its byte order mark, in hex.
@@ -149,38 +182,28 @@ struct PageMap {
     [[nodiscard]] double y(const Vec3& v) const { return v.y() * scale + dy; }
 };
 
-void strokeColour(DeflatedStream& s, const QColor& c)
+void curvePath(ContentStreams& s, const DrawnCurve& c, const PageMap& at)
 {
-    s.number(c.redF());
-    s.text().append(' ');
-    s.number(c.greenF());
-    s.text().append(' ');
-    s.number(c.blueF());
-    s.text().append(" RG\n");
-}
-
-void curvePath(DeflatedStream& s, const DrawnCurve& c, const PageMap& at)
-{
-    s.numbers(at.x(c.pieces.front().p0), at.y(c.pieces.front().p0), "m");
+    s.op({at.x(c.pieces.front().p0), at.y(c.pieces.front().p0)}, "m");
     for (const engine::CubicBezier& z : c.pieces)
-        s.curveTo(at.x(z.c1), at.y(z.c1), at.x(z.c2), at.y(z.c2), at.x(z.p3), at.y(z.p3));
-    s.text().append(c.closed ? "h S\n" : "S\n");
+        s.op({at.x(z.c1), at.y(z.c1), at.x(z.c2), at.y(z.c2), at.x(z.p3), at.y(z.p3)}, "c");
+    s.line(c.closed ? "h S\n" : "S\n");
 }
 
-// A circle as four cubics (the usual 0.5523 of the radius for the handles).
-void circle(DeflatedStream& s, double x, double y, double r)
+// A circle as four cubics (the usual 0.5523 of the radius for the handles), filled and stroked.
+void circle(ContentStreams& s, double x, double y, double r)
 {
     const double k = 0.5522847498307936 * r;
-    s.numbers(x + r, y, "m");
-    s.curveTo(x + r, y + k, x + k, y + r, x, y + r);
-    s.curveTo(x - k, y + r, x - r, y + k, x - r, y);
-    s.curveTo(x - r, y - k, x - k, y - r, x, y - r);
-    s.curveTo(x + k, y - r, x + r, y - k, x + r, y);
-    s.text().append("b\n");  // close, fill and stroke
+    s.op({x + r, y}, "m");
+    s.op({x + r, y + k, x + k, y + r, x, y + r}, "c");
+    s.op({x - k, y + r, x - r, y + k, x - r, y}, "c");
+    s.op({x - r, y - k, x - k, y - r, x, y - r}, "c");
+    s.op({x + k, y - r, x + r, y - k, x + r, y}, "c");
+    s.line("b\n");
 }
 
 // The control points layer as paintDrawing draws it: a dashed grey polygon, white markers.
-void controlPoints(DeflatedStream& s, const Drawing& d, const PageMap& at)
+void controlPoints(ContentStreams& s, const Drawing& d, const PageMap& at)
 {
     const double diagonal = std::hypot(d.width(), d.height()) * at.scale;
     const double marker = diagonal * 0.004, width = diagonal * 0.0008;
@@ -189,19 +212,14 @@ void controlPoints(DeflatedStream& s, const Drawing& d, const PageMap& at)
         if (c.controlPoints.empty())
             continue;
         if (!started) {
-            s.text().append("0.431 0.431 0.431 RG 1 g\n");  // Qt's (110, 110, 110)
-            s.number(width);
-            s.text().append(" w\n");
+            s.line("0.431 0.431 0.431 RG 1 g\n");  // Qt's (110, 110, 110), white markers
+            s.op({width}, "w");
             started = true;
         }
-        s.text().append("[");  // Qt's dash line: 4 on, 2 off, in pen widths
-        s.number(4 * width);
-        s.text().append(" ");
-        s.number(2 * width);
-        s.text().append("] 0 d\n");
+        s.line("[" + fixed(4 * width) + ' ' + fixed(2 * width) + "] 0 d\n");  // Qt's dash line: 4 on, 2 off
         for (std::size_t k = 0; k < c.controlPoints.size(); ++k)
-            s.numbers(at.x(c.controlPoints[k]), at.y(c.controlPoints[k]), k == 0 ? "m" : "l");
-        s.text().append("S [] 0 d\n");
+            s.op({at.x(c.controlPoints[k]), at.y(c.controlPoints[k])}, k == 0 ? "m" : "l");
+        s.line("S [] 0 d\n");
         for (const Vec3& p : c.controlPoints)
             circle(s, at.x(p), at.y(p), marker);
     }
@@ -215,17 +233,6 @@ std::map<int, std::string> opacities(const Drawing& d)
         if (c.color.alpha() < 255)
             names.emplace(c.color.alpha(), "/A" + std::to_string(c.color.alpha()));
     return names;
-}
-
-void append(ChunkedText& out, const std::string& text)
-{
-    out.append(std::string_view(text));
-}
-
-std::string fixed(double v)
-{
-    char buffer[32];
-    return std::string(buffer, writeFixed(buffer, v));
 }
 
 }  // namespace
@@ -250,53 +257,46 @@ std::variant<PdfPage, Error> pdfPage(const Drawing& d, const ExportOptions& o, c
 
 void writePdf(const Drawing& d, const PdfPage& page, ChunkedText& out)
 {
-    std::vector<std::size_t> offsets;  // of objects 1, 2, ...
-    auto object = [&](const std::string& text) {
-        offsets.push_back(out.size());
-        append(out, std::to_string(offsets.size()) + " 0 obj\n" + text + "\nendobj\n");
-    };
     out.append("%PDF-1.4\n%\xE2\xE3\xCF\xD3\n");  // the binary comment marks the file as binary for transfers
-    object("<< /Type /Catalog /Pages 2 0 R >>");
-    object("<< /Type /Pages /Kids [3 0 R] /Count 1 >>");
-    const std::map<int, std::string> alpha = opacities(d);
-    std::string states;
-    for (const auto& [value, name] : alpha)
-        states += name + " << /CA " + fixed(value / 255.0) + " >> ";
-    object("<< /Type /Page /Parent 2 0 R /MediaBox [0 0 " + fixed(page.widthPt) + ' ' + fixed(page.heightPt) +
-           "] /Resources << /ExtGState << " + states + ">> >> /Contents 4 0 R >>");
-
-    offsets.push_back(out.size());
-    out.append("4 0 obj\n<< /Length 5 0 R /Filter /FlateDecode >>\nstream\n");
-    const std::size_t streamStart = out.size();
-    {
-        DeflatedStream s(out);
-        const PageMap at(d, page);
-        s.text().append("1 J 1 j\n");  // round caps and joins
-        for (const DrawnCurve& c : d.curves) {
-            const auto translucent = alpha.find(c.color.alpha());
-            if (translucent != alpha.end())  // in a saved graphics state, restored after the curve
-                append(s.text(), "q " + translucent->second + " gs\n");
-            strokeColour(s, c.color);
-            s.number(c.width * at.scale);
-            s.text().append(" w\n");
-            curvePath(s, c, at);
-            if (translucent != alpha.end())
-                s.text().append("Q\n");
-        }
-        controlPoints(s, d, at);
-        s.finish();
-    }
-    const std::size_t streamLength = out.size() - streamStart;
-    out.append("\nendstream\nendobj\n");
-    object(std::to_string(streamLength));
+    Objects objects(out);
+    const int catalog = objects.reserve(), pages = objects.reserve(), pageObject = objects.reserve(), info = objects.reserve();
+    objects.write(catalog, "<< /Type /Catalog /Pages " + std::to_string(pages) + " 0 R >>");
     QString title = d.title.isEmpty() ? QStringLiteral("Curve Designer drawing") : d.title;
     if (d.view != engine::StandardView::Top)  // say which side the drawing is seen from, as SVG does
         title += QStringLiteral(" (%1 view)").arg(viewDisplayName(d.view));
-    object("<< /Title " + textString(title) + " /Creator (Curve Designer) /Producer (Curve Designer) >>");
+    objects.write(info, "<< /Title " + textString(title) + " /Creator (Curve Designer) /Producer (Curve Designer) >>");
+
+    const std::map<int, std::string> alpha = opacities(d);
+    ContentStreams s(objects);
+    const PageMap at(d, page);
+    s.line("1 J 1 j\n");  // round caps and joins
+    for (const DrawnCurve& c : d.curves) {
+        const auto translucent = alpha.find(c.color.alpha());
+        if (translucent != alpha.end())  // in a saved graphics state, restored after the curve
+            s.line("q " + translucent->second + " gs\n");
+        s.op({c.color.redF(), c.color.greenF(), c.color.blueF()}, "RG");
+        s.op({c.width * at.scale}, "w");
+        curvePath(s, c, at);
+        if (translucent != alpha.end())
+            s.line("Q\n");
+    }
+    controlPoints(s, d, at);
+    s.finish();
+
+    std::string states, contents;
+    for (const auto& [value, name] : alpha)
+        states += name + " << /CA " + fixed(value / 255.0) + " >> ";
+    for (const int stream : s.streams())
+        contents += std::to_string(stream) + " 0 R ";
+    objects.write(pages, "<< /Type /Pages /Kids [" + std::to_string(pageObject) + " 0 R] /Count 1 >>");
+    objects.write(pageObject, "<< /Type /Page /Parent " + std::to_string(pages) + " 0 R /MediaBox [0 0 " + fixed(page.widthPt) +
+                                  ' ' + fixed(page.heightPt) + "] /Resources << /ExtGState << " + states +
+                                  ">> >> /Contents [" + contents + "] >>");
 
     const std::size_t xref = out.size();
-    append(out, "xref\n0 " + std::to_string(offsets.size() + 1) + "\n0000000000 65535 f \n");
-    for (const std::size_t offset : offsets) {
+    const std::string count = std::to_string(objects.offsets().size() + 1);
+    objects.append("xref\n0 " + count + "\n0000000000 65535 f \n");
+    for (const std::size_t offset : objects.offsets()) {
         char entry[24];
         const std::string digits = std::to_string(offset);
         std::fill(entry, entry + 10, '0');
@@ -304,8 +304,8 @@ void writePdf(const Drawing& d, const PdfPage& page, ChunkedText& out)
         out.append(std::string_view(entry, 10));
         out.append(" 00000 n \n");
     }
-    append(out, "trailer\n<< /Size " + std::to_string(offsets.size() + 1) + " /Root 1 0 R /Info 6 0 R >>\nstartxref\n" +
-                    std::to_string(xref) + "\n%%EOF\n");
+    objects.append("trailer\n<< /Size " + count + " /Root " + std::to_string(catalog) + " 0 R /Info " + std::to_string(info) +
+                   " 0 R >>\nstartxref\n" + std::to_string(xref) + "\n%%EOF\n");
     out.flush();
 }
 

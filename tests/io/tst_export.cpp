@@ -432,6 +432,47 @@ private slots:
         QCOMPARE(std::get<io::Error>(refused).text(), QStringLiteral("m.pdf: the page does not fit its margins"));
     }
 
+    // A long curve's page content is cut into several deflated streams; poppler reads their
+    // concatenation as one path, without a word, and draws the whole circle.
+    void aLongCurveSpansSeveralContentStreams()
+    {
+        model::Project p;
+        model::CurveData circle;
+        circle.name = QStringLiteral("Circle");
+        circle.spec.kind = engine::CurveKind::CatmullRom;
+        circle.spec.closed = true;
+        for (int i = 0; i < 60000; ++i) {
+            const double a = 2 * M_PI * i / 60000;
+            circle.spec.points.emplace_back(50 + 40 * std::cos(a), 50 + 40 * std::sin(a), 0);
+        }
+        circle.style = {Qt::black, 1.0};
+        p.curves.push_back(circle);
+        const QByteArray pdf = exported(p, io::ExportFormat::Pdf);
+        QVERIFY2(pdf.count("/FlateDecode") > 2, qPrintable(QString::number(pdf.count("/FlateDecode"))));
+        const QString path = dir.filePath(QStringLiteral("circle.pdf"));
+        QVERIFY(write(path, pdf));
+        QProcess render;
+        render.start(tool(QStringLiteral("pdftoppm"), "poppler-utils"),
+                     {QStringLiteral("-png"), QStringLiteral("-r"), QStringLiteral("25.4"), QStringLiteral("-singlefile"), path,
+                      dir.filePath(QStringLiteral("circle"))});
+        QVERIFY(render.waitForFinished(60000));
+        QCOMPARE(render.readAllStandardError(), QByteArray());
+        const QImage page(dir.filePath(QStringLiteral("circle.png")));
+        QVERIFY(!page.isNull());
+        // one pixel a millimetre; the page has 10 mm margins and the drawing 0.5 mm of stroke
+        const double centre = 10 + 40.5;
+        int inked = 0;
+        for (int k = 0; k < 360; ++k) {
+            const double a = 2 * M_PI * k / 360;
+            bool near = false;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx)
+                    near = near || qGray(page.pixel(int(centre + 40 * std::cos(a)) + dx, int(centre - 40 * std::sin(a)) + dy)) < 200;
+            inked += near;
+        }
+        QCOMPARE(inked, 360);
+    }
+
     // Every way of writing curves to DXF, read back by ezdxf: one SPLINE per curve (knots of
     // multiplicity 3), one per piece (the default), a polyline within the tolerance; each entity
     // with the curve's true colour and nearest lineweight; a px drawing written in millimetres.
