@@ -111,6 +111,22 @@ void BM_DragStepManyCurves(benchmark::State& state)
     dragSteps(state, canvas, c.id, 1);
 }
 
+// The same drag at an editing zoom (the dragged curve and its neighbours filling the view):
+// what the step costs beyond the curves it repaints, which at zoom-to-fit of 1e5 curves are
+// hundreds under the few pixels a small curve covers.
+void BM_DragStepManyCurvesZoomed(benchmark::State& state)
+{
+    const int m = int(state.range(0));
+    Canvas canvas;
+    canvas.open(manyCurvesProject(m));
+    const model::CurveData& c = canvas.document.curveAt(m / 2);
+    const engine::Vec3 at = c.spec.points.front();
+    // 8 px a unit, a few curves across, zoomed about the curve as the wheel zooms
+    canvas.view.zoomAt(canvas.view.mapFromScene(QPointF(at.x(), -at.y())), 8.0 / canvas.view.zoom());
+    canvas.settle();
+    dragSteps(state, canvas, c.id, 1);
+}
+
 void BM_PaintFit(benchmark::State& state)
 {
     Canvas canvas;
@@ -185,6 +201,37 @@ void BM_ImportCurves(benchmark::State& state)
     }
 }
 
+// Leaving a project of M small curves: another file opened in its window (the document reset,
+// every item of the old one deleted) and the window closed.
+void BM_ReplaceCurves(benchmark::State& state)
+{
+    const int m = int(state.range(0));
+    const model::Project many = manyCurvesProject(m), small = oneCurveProject(BenchKind::CatmullRom, 100);
+    for (auto _ : state) {
+        state.PauseTiming();
+        auto canvas = std::make_unique<Canvas>();
+        canvas->open(many);
+        state.ResumeTiming();
+        canvas->open(small);
+        state.PauseTiming();
+        canvas.reset();
+        state.ResumeTiming();
+    }
+}
+
+void BM_CloseCurves(benchmark::State& state)
+{
+    const int m = int(state.range(0));
+    const model::Project many = manyCurvesProject(m);
+    for (auto _ : state) {
+        state.PauseTiming();
+        auto canvas = std::make_unique<Canvas>();
+        canvas->open(many);
+        state.ResumeTiming();
+        canvas.reset();
+    }
+}
+
 void curveCounts(benchmark::internal::Benchmark* b)
 {
     for (int m : {1000, 10000, 100000})
@@ -200,10 +247,13 @@ BENCHMARK_CAPTURE(BM_DragStep, function, BenchKind::Function)->Name("drag_step/f
 BENCHMARK_CAPTURE(BM_DragStep, catmull_rom, BenchKind::CatmullRom)->Name("drag_step/catmull-rom")->Apply(sizes);
 BENCHMARK_CAPTURE(BM_DragStep, bezier, BenchKind::Bezier)->Name("drag_step/bezier")->Apply(sizes);
 BENCHMARK_CAPTURE(BM_DragStep, bspline, BenchKind::BSpline)->Name("drag_step/bspline")->Apply(sizes);
+BENCHMARK(BM_DragStepManyCurvesZoomed)->Name("drag_step/many-curves-zoomed")->Apply(curveCounts);
 BENCHMARK(BM_DragStepManyCurves)->Name("drag_step/many-curves")->Apply(curveCounts);
 BENCHMARK(BM_PaintFit)->Name("paint_fit")->Apply(sizes);
 BENCHMARK(BM_Open)->Name("open")->Apply(sizes);
 BENCHMARK(BM_OpenCurves)->Name("open_curves")->Apply(curveCounts);
 BENCHMARK(BM_ImportCurves)->Name("import_curves")->Apply(curveCounts);
+BENCHMARK(BM_ReplaceCurves)->Name("replace_curves")->Apply(curveCounts);
+BENCHMARK(BM_CloseCurves)->Name("close_curves")->Apply(curveCounts);
 
 }  // namespace curves::bench

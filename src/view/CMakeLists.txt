@@ -2,6 +2,7 @@
 add_library(curves_view STATIC
     curvature_comb.cpp
     curve_path_item.cpp
+    curve_groups.cpp
     curve_scene.cpp
     curve_scene_drag.cpp
     curve_scene_measure.cpp

@@ -69,17 +69,23 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
     // the stacking follows the rows; only the rows a change shifted are stacked again (an append,
     // as an import makes thousands of, restacks one item)
     connect(&document, &Document::curveInserted, this, [this](model::CurveId id, int row) {
-        addItem(id);
-        restack(row);
+        CurvePathItem* item = makeItem(id);
+        item->setZValue(row);
+        m_items.emplace(id, item);
+        m_groups.insert(row, item);
+        restack(row + 1);
     });
     connect(&document, &Document::curveRemoved, this, [this](model::CurveId id, int row) {
         if (auto it = m_items.find(id); it != m_items.end()) {
             delete it->second;
             m_items.erase(it);
+            m_groups.remove(row);
         }
         restack(row);
     });
-    connect(&document, &Document::curveMoved, this, [this](model::CurveId, int from, int to) {
+    connect(&document, &Document::curveMoved, this, [this](model::CurveId id, int from, int to) {
+        if (CurvePathItem* item = itemOf(id))
+            m_groups.move(from, to, item);
         restack(std::min(from, to), std::max(from, to) + 1);
     });
     // each notification updates exactly what it names: geometry, the polygon, handles, style
@@ -144,12 +150,17 @@ CurveScene::~CurveScene()
 void CurveScene::rebuildItems()
 {
     cancelGesture();
-    for (auto& [id, item] : m_items)
-        delete item;
+    m_groups.clear();  // and every curve item with them
     m_items.clear();
-    for (const model::CurveData& c : m_document.project().curves)
-        addItem(c.id);
-    restack();
+    std::vector<QGraphicsItem*> made;
+    made.reserve(std::size_t(m_document.curveCount()));
+    for (const model::CurveData& c : m_document.project().curves) {
+        CurvePathItem* item = makeItem(c.id);
+        item->setZValue(double(made.size()));  // stacked by row
+        m_items.emplace(c.id, item);
+        made.push_back(item);
+    }
+    m_groups.fill(made);
     onCurrentCurveChanged(m_selection.currentCurve());
 }
 
@@ -159,7 +170,7 @@ CurvePathItem* CurveScene::itemOf(model::CurveId id) const
     return it == m_items.end() ? nullptr : it->second;
 }
 
-void CurveScene::addItem(model::CurveId id)
+CurvePathItem* CurveScene::makeItem(model::CurveId id)
 {
     auto* item = new CurvePathItem(m_document, id, m_projection);
     item->setShowControlPolygon(m_showPolygon);
@@ -170,8 +181,7 @@ void CurveScene::addItem(model::CurveId id)
     const auto& chosen = m_selection.curves();
     item->setHighlighted(chosen.size() > 1 && std::find(chosen.begin(), chosen.end(), id) != chosen.end());
     item->setPixelSize(m_pixel);
-    QGraphicsScene::addItem(item);
-    m_items.emplace(id, item);
+    return item;
 }
 
 void CurveScene::restack(int first, int last)

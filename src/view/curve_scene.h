@@ -9,6 +9,7 @@
 #include "model/editor.h"
 #include "model/selection.h"
 #include "engine/affine_map.h"
+#include "view/curve_groups.h"
 #include "view/handles_item.h"
 #include "view/object_snap.h"
 #include "view/transform_gesture.h"
@@ -152,7 +153,8 @@ private:
 
     void rebuildItems();
     [[nodiscard]] CurvePathItem* itemOf(model::CurveId id) const;
-    void addItem(model::CurveId id);
+    // A configured item for the curve, in no scene yet (CurveGroups places it).
+    [[nodiscard]] CurvePathItem* makeItem(model::CurveId id);
     void applyCombScale(double scale);
     void fitCombScale(bool exactly);
     void restack(int first = 0, int last = -1);  // z = row for the rows [first, last), -1: to the end
@@ -207,6 +209,7 @@ private:
     model::Editor& m_editor;
     model::Selection& m_selection;
     std::unordered_map<model::CurveId, CurvePathItem*> m_items;
+    CurveGroups m_groups{*this};  // the parents of the items
     HandlesItem* m_handles = nullptr;
     JointMarksItem* m_marks = nullptr;
     KindGhostsItem* m_ghosts = nullptr;

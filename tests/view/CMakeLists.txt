@@ -6,6 +6,7 @@ foreach(test
         tst_curvature_comb
         tst_handles_item
         tst_curve_scene
+        tst_curve_groups
         tst_space_camera
         tst_coordinate_input
         tst_object_snap)

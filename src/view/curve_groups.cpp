@@ -1,0 +1,145 @@
+#include "view/curve_groups.h"
+
+#include <QGraphicsItem>
+#include <QGraphicsScene>
+
+#include <algorithm>
+
+namespace curves::view {
+
+namespace {
+
+constexpr int filledRows = 256;  // a group's rows when the items come all at once or at the end
+constexpr int largestRows = 1024;  // a group that grows past this by insertions is split
+
+// A parent that draws nothing: its children are indexed, painted and hit on their own.
+class GroupItem final : public QGraphicsItem {
+public:
+    GroupItem() { setFlag(ItemHasNoContents); }
+    [[nodiscard]] QRectF boundingRect() const override { return {}; }
+    void paint(QPainter*, const QStyleOptionGraphicsItem*, QWidget*) override {}
+};
+
+}  // namespace
+
+void CurveGroups::clear()
+{
+    for (const Group& g : m_groups)
+        delete g.item;  // and its children; a few hundred top-level items leave the scene quickly
+    m_groups.clear();
+}
+
+void CurveGroups::fill(const std::vector<QGraphicsItem*>& items)
+{
+    for (std::size_t at = 0; at < items.size(); at += filledRows) {
+        auto* group = new GroupItem;
+        group->setZValue(double(at));
+        const std::size_t end = std::min(items.size(), at + filledRows);
+        for (std::size_t k = at; k < end; ++k)
+            items[k]->setParentItem(group);
+        m_groups.push_back({group, int(end - at)});
+    }
+    for (const Group& g : m_groups)
+        m_scene.addItem(g.item);
+}
+
+std::size_t CurveGroups::groupOf(int row) const
+{
+    for (std::size_t g = 0; g < m_groups.size(); ++g) {  // a few hundred groups at 1e5 curves
+        if (row < m_groups[g].rows)
+            return g;
+        row -= m_groups[g].rows;
+    }
+    return m_groups.size() - 1;
+}
+
+std::size_t CurveGroups::newGroup(std::size_t at)
+{
+    auto* group = new GroupItem;
+    m_scene.addItem(group);
+    m_groups.insert(m_groups.begin() + std::ptrdiff_t(at), {group, 0});
+    return at;
+}
+
+std::size_t CurveGroups::groupForNew(int row)
+{
+    if (m_groups.empty())
+        return newGroup(0);
+    if (row == 0)
+        return m_groups.front().rows >= largestRows ? newGroup(0) : 0;
+    std::size_t g = groupOf(row - 1);
+    int first = 0;  // the group's first row
+    for (std::size_t k = 0; k < g; ++k)
+        first += m_groups[k].rows;
+    const bool atItsEnd = row == first + m_groups[g].rows;
+    if (atItsEnd && m_groups[g].rows >= filledRows && g + 1 == m_groups.size())
+        return newGroup(g + 1);  // appends fill groups one after another
+    if (m_groups[g].rows >= largestRows) {
+        split(g);
+        if (row - first >= m_groups[g].rows)
+            ++g;
+    }
+    return g;
+}
+
+void CurveGroups::split(std::size_t g)
+{
+    const QList<QGraphicsItem*> children = m_groups[g].item->childItems();  // in stacking order: by row
+    const qsizetype keep = children.size() / 2;
+    const std::size_t upper = newGroup(g + 1);
+    for (qsizetype k = keep; k < children.size(); ++k)
+        children[k]->setParentItem(m_groups[upper].item);
+    m_groups[upper].rows = int(children.size() - keep);
+    m_groups[g].rows -= m_groups[upper].rows;
+}
+
+void CurveGroups::insert(int row, QGraphicsItem* item)
+{
+    const std::size_t g = groupForNew(row);
+    item->setParentItem(m_groups[g].item);  // enters the scene with its group
+    ++m_groups[g].rows;
+    restackGroups(g + 1);
+}
+
+void CurveGroups::dropIfEmpty(std::size_t g)
+{
+    if (m_groups[g].rows > 0)
+        return;
+    delete m_groups[g].item;
+    m_groups.erase(m_groups.begin() + std::ptrdiff_t(g));
+}
+
+void CurveGroups::remove(int row)
+{
+    if (m_groups.empty())
+        return;
+    const std::size_t g = groupOf(row);
+    --m_groups[g].rows;
+    dropIfEmpty(g);
+    restackGroups(g);
+}
+
+void CurveGroups::move(int from, int to, QGraphicsItem* item)
+{
+    if (m_groups.empty())
+        return;
+    const std::size_t g = groupOf(from);
+    --m_groups[g].rows;
+    const std::size_t target = groupForNew(to);
+    item->setParentItem(m_groups[target].item);
+    ++m_groups[target].rows;
+    dropIfEmpty(g);  // after the item has left it, so that deleting the group leaves the item alone
+    restackGroups(0);
+}
+
+void CurveGroups::restackGroups(std::size_t from)
+{
+    int first = 0;
+    for (std::size_t k = 0; k < m_groups.size(); ++k) {
+        if (k >= from && m_groups[k].item->zValue() != first)
+            m_groups[k].item->setZValue(first);
+        first += m_groups[k].rows;
+    }
+}
+
+}  // namespace curves::view

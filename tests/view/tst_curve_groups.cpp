@@ -1,0 +1,131 @@
+// The curve items live under group items of consecutive rows (view/curve_groups.h): through
+// every insertion, removal, reordering, undo and new document the scene stacks the curves in
+// the document's row order, every curve has exactly one item, and the scene's top level holds a
+// few hundred groups at most, not an item a curve. A click still finds the curve under it.
+
+#include "support/view_support.h"
+
+#include <QRandomGenerator>
+
+using namespace curves;
+using engine::Vec3;
+
+namespace {
+
+model::CurveData smallCurve(int i)
+{
+    const double x = 30.0 * (i % 40), y = 30.0 * (i / 40);
+    return test::makeCurve(engine::CurveKind::CatmullRom, {Vec3(x, y, 0), Vec3(x + 8, y + 5, 0), Vec3(x + 16, y, 0)},
+                           QStringLiteral("c%1").arg(i));
+}
+
+}  // namespace
+
+class CurveGroupsTest final : public QObject {
+    Q_OBJECT
+
+private:
+    // The curves' ids in the scene's stacking order, bottom first.
+    static std::vector<model::CurveId> stacked(const view::CurveScene& scene)
+    {
+        std::vector<model::CurveId> ids;
+        const QList<QGraphicsItem*> items = scene.items(Qt::AscendingOrder);
+        for (QGraphicsItem* item : items)
+            if (const auto* c = qgraphicsitem_cast<const view::CurvePathItem*>(item))
+                ids.push_back(c->curveId());
+        return ids;
+    }
+    static std::vector<model::CurveId> rows(const model::Document& doc)
+    {
+        std::vector<model::CurveId> ids;
+        for (const model::CurveData& c : doc.project().curves)
+            ids.push_back(c.id);
+        return ids;
+    }
+    static int topLevelItems(const view::CurveScene& scene)
+    {
+        int n = 0;
+        const QList<QGraphicsItem*> items = scene.items();
+        for (const QGraphicsItem* item : items)
+            n += item->parentItem() == nullptr;
+        return n;
+    }
+    static qsizetype largestGroup(const view::CurveScene& scene)
+    {
+        qsizetype largest = 0;
+        const QList<QGraphicsItem*> items = scene.items();
+        for (const QGraphicsItem* item : items)
+            if (!item->parentItem())
+                largest = std::max(largest, item->childItems().size());
+        return largest;
+    }
+
+private slots:
+    void stackingFollowsTheRowsThroughEveryEdit()
+    {
+        test::Canvas canvas;
+        std::vector<model::CurveData> many;
+        for (int i = 0; i < 3000; ++i)
+            many.push_back(smallCurve(i));
+        canvas.editor.addCurves(std::move(many), QStringLiteral("Import"));
+        QCOMPARE(stacked(*canvas.scene), rows(canvas.doc));
+        QVERIFY2(topLevelItems(*canvas.scene) < 40, qPrintable(QString::number(topLevelItems(*canvas.scene))));
+
+        // insertions at the front, in the middle (growing groups until they split) and the end
+        QRandomGenerator rng(14);
+        for (int k = 0; k < 3000; ++k) {
+            const int row = k % 3 == 0 ? 0 : k % 3 == 1 ? 1234 : canvas.doc.curveCount();
+            canvas.editor.addCurve(smallCurve(k), row);
+        }
+        QCOMPARE(stacked(*canvas.scene), rows(canvas.doc));
+        QVERIFY(topLevelItems(*canvas.scene) < 60);
+        QVERIFY2(largestGroup(*canvas.scene) <= 1025, qPrintable(QString::number(largestGroup(*canvas.scene))));
+        // moves up and down, removals, then undo of all of it
+        for (int k = 0; k < 300; ++k) {
+            const int n = canvas.doc.curveCount();
+            const model::CurveId id = canvas.doc.curveAt(int(rng.bounded(n))).id;
+            QVERIFY(canvas.editor.moveCurve(id, int(rng.bounded(n))));
+        }
+        QCOMPARE(stacked(*canvas.scene), rows(canvas.doc));
+        std::vector<model::CurveId> gone;
+        for (int k = 0; k < 800; ++k)
+            gone.push_back(canvas.doc.curveAt(int(rng.bounded(canvas.doc.curveCount() - 3)) + 3).id);
+        std::sort(gone.begin(), gone.end());
+        gone.erase(std::unique(gone.begin(), gone.end()), gone.end());
+        canvas.editor.removeCurves(gone);
+        QCOMPARE(stacked(*canvas.scene), rows(canvas.doc));
+        while (canvas.doc.undoStack().canUndo())
+            canvas.doc.undoStack().undo();
+        QCOMPARE(canvas.doc.curveCount(), 3);
+        QCOMPARE(stacked(*canvas.scene), rows(canvas.doc));
+        QVERIFY(topLevelItems(*canvas.scene) < 20);  // emptied groups are gone
+        while (canvas.doc.undoStack().canRedo())
+            canvas.doc.undoStack().redo();
+        QCOMPARE(stacked(*canvas.scene), rows(canvas.doc));
+    }
+
+    void aNewDocumentRegroupsAndClicksFindTheCurve()
+    {
+        test::Canvas canvas;
+        model::Project p;
+        for (int i = 0; i < 2000; ++i)
+            p.curves.push_back(smallCurve(i));
+        canvas.doc.reset(p);
+        QCOMPARE(stacked(*canvas.scene), rows(canvas.doc));
+        QVERIFY(topLevelItems(*canvas.scene) < 30);
+        // the curve under a point of it is found through its group
+        const model::CurveData& c = canvas.doc.curveAt(1234);
+        const QPointF onIt = canvas.scene->projection().toScene(c.spec.points[1]);
+        bool found = false;
+        const QList<QGraphicsItem*> items = canvas.scene->items(onIt);
+        for (QGraphicsItem* item : items)
+            if (const auto* path = qgraphicsitem_cast<const view::CurvePathItem*>(item))
+                found = found || path->curveId() == c.id;
+        QVERIFY(found);
+        canvas.doc.reset(model::Project{});
+        QCOMPARE(stacked(*canvas.scene).size(), std::size_t(0));
+    }
+};
+
+QTEST_MAIN(CurveGroupsTest)
+#include "tst_curve_groups.moc"
