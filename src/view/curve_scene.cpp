@@ -73,6 +73,7 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
         item->setZValue(row);
         m_items.emplace(id, item);
         m_groups.insert(row, item);
+        cover(*item);
         restack(row + 1);
     });
     connect(&document, &Document::curveRemoved, this, [this](model::CurveId id, int row) {
@@ -92,6 +93,7 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
     connect(&document, &Document::geometryChanged, this, [this](model::CurveId id, int first, int count) {
         if (CurvePathItem* item = itemOf(id)) {
             item->refreshSegments(first, count);
+            cover(*item);
             if (m_showComb)
                 fitCombScale(false);
         }
@@ -161,7 +163,26 @@ void CurveScene::rebuildItems()
         made.push_back(item);
     }
     m_groups.fill(made);
+    setSceneRect(withRoom(drawingRect()));
     onCurrentCurveChanged(m_selection.currentCurve());
+}
+
+// The scene's rectangle is set, never left to Qt: unset, Qt computes it from every item's
+// bounds in stacking order after each change (a sort of all curves, 0.6 s at 1e5 of them), and
+// the item index partitions it, so it follows the drawing with room to grow.
+QRectF CurveScene::withRoom(const QRectF& drawing)
+{
+    if (!drawing.isValid() || drawing.isEmpty())
+        return QRectF(drawing.center() - QPointF(500, 500), QSizeF(1000, 1000));
+    const double room = 0.5 * std::max(drawing.width(), drawing.height());
+    return drawing.adjusted(-room, -room, room, room);
+}
+
+void CurveScene::cover(const CurvePathItem& item)
+{
+    const QRectF bounds = item.sceneBoundingRect();
+    if (!sceneRect().contains(bounds))  // rare: a drag or an insert beyond the drawing's room
+        setSceneRect(withRoom(sceneRect().united(bounds)));
 }
 
 CurvePathItem* CurveScene::itemOf(model::CurveId id) const
@@ -376,6 +397,16 @@ void CurveScene::setPlane(Plane plane)
     rebuildItems();
     refreshTransformFrame();  // the selection's box as this plane sees it
     emit planeChanged(plane);
+}
+
+bool CurveScene::event(QEvent* event)
+{
+    // Qt answers the window's activation by sorting every item of the scene in stacking order to
+    // tell the top-level ones, for panels and item focus, which this scene has none of: 0.3 s at
+    // 100,000 curves each time a dialog opens or closes. Nothing here listens, so it ends here.
+    if (event->type() == QEvent::WindowActivate || event->type() == QEvent::WindowDeactivate)
+        return true;
+    return QGraphicsScene::event(event);
 }
 
 void CurveScene::mousePressEvent(QGraphicsSceneMouseEvent* event)

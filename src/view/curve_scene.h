@@ -132,6 +132,7 @@ signals:
     void transformRequested(const curves::engine::AffineMap& map, const QString& description);
 
 protected:
+    bool event(QEvent* event) override;
     void mousePressEvent(QGraphicsSceneMouseEvent* event) override;
     void mouseMoveEvent(QGraphicsSceneMouseEvent* event) override;
     void mouseReleaseEvent(QGraphicsSceneMouseEvent* event) override;
@@ -153,6 +154,8 @@ private:
 
     void rebuildItems();
     [[nodiscard]] CurvePathItem* itemOf(model::CurveId id) const;
+    [[nodiscard]] static QRectF withRoom(const QRectF& drawing);
+    void cover(const CurvePathItem& item);  // grows the scene's rectangle to hold the item
     // A configured item for the curve, in no scene yet (CurveGroups places it).
     [[nodiscard]] CurvePathItem* makeItem(model::CurveId id);
     void applyCombScale(double scale);
