@@ -162,7 +162,8 @@ private slots:
         test::whenModal([](QWidget* d) { return qobject_cast<app::ExportDialog*>(d) != nullptr; }, [&target](QWidget* d) {
             auto* dialog = static_cast<app::ExportDialog*>(d);
             dialog->setPath(target);
-            test::whenModal(isProgress, [](QWidget* p) { p->findChild<QPushButton*>()->click(); });
+            // looked for for two minutes: the sanitizer build makes the drawing slowly first
+            test::whenModal(isProgress, [](QWidget* p) { p->findChild<QPushButton*>()->click(); }, 12000);
             dialog->accept();
         });
         w->findChild<QAction*>(QStringLiteral("actionExport"))->trigger();
