@@ -124,11 +124,12 @@ void CurveGroups::move(int from, int to, QGraphicsItem* item)
     if (m_groups.empty())
         return;
     const std::size_t g = groupOf(from);
+    item->setParentItem(nullptr);  // out of every group first, so a split counts only its rows
     --m_groups[g].rows;
+    dropIfEmpty(g);
     const std::size_t target = groupForNew(to);
     item->setParentItem(m_groups[target].item);
     ++m_groups[target].rows;
-    dropIfEmpty(g);  // after the item has left it, so that deleting the group leaves the item alone
     restackGroups(0);
 }
 

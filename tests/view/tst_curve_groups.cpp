@@ -50,6 +50,30 @@ private:
             n += item->parentItem() == nullptr;
         return n;
     }
+    // Every group holds a run of consecutive rows, and the groups do not overlap.
+    static bool groupsHoldConsecutiveRows(const view::CurveScene& scene, const model::Document& doc)
+    {
+        std::vector<std::pair<int, int>> runs;
+        const QList<QGraphicsItem*> items = scene.items();
+        for (const QGraphicsItem* item : items) {
+            if (item->parentItem() || item->childItems().isEmpty())
+                continue;
+            std::vector<int> rowsOfChildren;
+            const QList<QGraphicsItem*> children = item->childItems();
+            for (const QGraphicsItem* child : children)
+                if (const auto* c = qgraphicsitem_cast<const view::CurvePathItem*>(child))
+                    rowsOfChildren.push_back(doc.rowOf(c->curveId()));
+            std::sort(rowsOfChildren.begin(), rowsOfChildren.end());
+            if (rowsOfChildren.empty() || rowsOfChildren.back() - rowsOfChildren.front() + 1 != int(rowsOfChildren.size()))
+                return false;
+            runs.emplace_back(rowsOfChildren.front(), rowsOfChildren.back());
+        }
+        std::sort(runs.begin(), runs.end());
+        for (std::size_t k = 1; k < runs.size(); ++k)
+            if (runs[k].first <= runs[k - 1].second)
+                return false;
+        return true;
+    }
     static qsizetype largestGroup(const view::CurveScene& scene)
     {
         qsizetype largest = 0;
@@ -87,6 +111,7 @@ private slots:
             QVERIFY(canvas.editor.moveCurve(id, int(rng.bounded(n))));
         }
         QCOMPARE(stacked(*canvas.scene), rows(canvas.doc));
+        QVERIFY(groupsHoldConsecutiveRows(*canvas.scene, canvas.doc));
         std::vector<model::CurveId> gone;
         for (int k = 0; k < 800; ++k)
             gone.push_back(canvas.doc.curveAt(int(rng.bounded(canvas.doc.curveCount() - 3)) + 3).id);
@@ -94,6 +119,7 @@ private slots:
         gone.erase(std::unique(gone.begin(), gone.end()), gone.end());
         canvas.editor.removeCurves(gone);
         QCOMPARE(stacked(*canvas.scene), rows(canvas.doc));
+        QVERIFY(groupsHoldConsecutiveRows(*canvas.scene, canvas.doc));
         while (canvas.doc.undoStack().canUndo())
             canvas.doc.undoStack().undo();
         QCOMPARE(canvas.doc.curveCount(), 3);
@@ -102,6 +128,27 @@ private slots:
         while (canvas.doc.undoStack().canRedo())
             canvas.doc.undoStack().redo();
         QCOMPARE(stacked(*canvas.scene), rows(canvas.doc));
+    }
+
+    // A move into a full group splits it while the moved item is still somewhere: the rows of
+    // every group must still add up, or later insertions land a row off at group boundaries.
+    void movesIntoAFullGroupKeepTheCounts()
+    {
+        test::Canvas canvas;
+        std::vector<model::CurveData> first;
+        for (int i = 0; i < 256; ++i)
+            first.push_back(smallCurve(i));
+        canvas.editor.addCurves(std::move(first), QStringLiteral("Import"));
+        for (int k = 0; canvas.doc.curveCount() < 3 + 1024; ++k)  // one group grows to 1024
+            canvas.editor.addCurve(smallCurve(k), 100);
+        for (int k = 0; k < 40; ++k) {
+            const int from = (k * 97) % canvas.doc.curveCount(), to = (k * 389 + 500) % canvas.doc.curveCount();
+            QVERIFY(canvas.editor.moveCurve(canvas.doc.curveAt(from).id, to));
+        }
+        for (int row = 0; row < canvas.doc.curveCount(); row += 37)
+            canvas.editor.addCurve(smallCurve(row), row);
+        QCOMPARE(stacked(*canvas.scene), rows(canvas.doc));
+        QVERIFY(groupsHoldConsecutiveRows(*canvas.scene, canvas.doc));
     }
 
     void aNewDocumentRegroupsAndClicksFindTheCurve()
