@@ -43,14 +43,15 @@ void CurveGroups::fill(const std::vector<QGraphicsItem*>& items)
         m_scene.addItem(g.item);
 }
 
-std::size_t CurveGroups::groupOf(int row) const
+CurveGroups::Place CurveGroups::placeOf(int row) const
 {
+    int first = 0;
     for (std::size_t g = 0; g < m_groups.size(); ++g) {  // a few hundred groups at 1e5 curves
-        if (row < m_groups[g].rows)
-            return g;
-        row -= m_groups[g].rows;
+        if (row < first + m_groups[g].rows)
+            return {g, first};
+        first += m_groups[g].rows;
     }
-    return m_groups.size() - 1;
+    return {m_groups.size() - 1, first - m_groups.back().rows};
 }
 
 std::size_t CurveGroups::newGroup(std::size_t at)
@@ -67,10 +68,7 @@ std::size_t CurveGroups::groupForNew(int row)
         return newGroup(0);
     if (row == 0)
         return m_groups.front().rows >= largestRows ? newGroup(0) : 0;
-    std::size_t g = groupOf(row - 1);
-    int first = 0;  // the group's first row
-    for (std::size_t k = 0; k < g; ++k)
-        first += m_groups[k].rows;
+    auto [g, first] = placeOf(row - 1);
     const bool atItsEnd = row == first + m_groups[g].rows;
     if (atItsEnd && m_groups[g].rows >= filledRows && g + 1 == m_groups.size())
         return newGroup(g + 1);  // appends fill groups one after another
@@ -113,7 +111,7 @@ void CurveGroups::remove(int row)
 {
     if (m_groups.empty())
         return;
-    const std::size_t g = groupOf(row);
+    const std::size_t g = placeOf(row).group;
     --m_groups[g].rows;
     dropIfEmpty(g);
     restackGroups(g);
@@ -123,7 +121,7 @@ void CurveGroups::move(int from, int to, QGraphicsItem* item)
 {
     if (m_groups.empty())
         return;
-    const std::size_t g = groupOf(from);
+    const std::size_t g = placeOf(from).group;
     item->setParentItem(nullptr);  // out of every group first, so a split counts only its rows
     --m_groups[g].rows;
     dropIfEmpty(g);

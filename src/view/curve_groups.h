@@ -36,8 +36,12 @@ private:
         QGraphicsItem* item = nullptr;
         int rows = 0;
     };
-    // The group holding row `row`, and the row's place in it.
-    [[nodiscard]] std::size_t groupOf(int row) const;
+    // The group holding row `row`, and that group's first row.
+    struct Place {
+        std::size_t group;
+        int first;
+    };
+    [[nodiscard]] Place placeOf(int row) const;
     // Where a new row `row` goes: the group of the row before it, split first when it is large.
     [[nodiscard]] std::size_t groupForNew(int row);
     std::size_t newGroup(std::size_t at);
