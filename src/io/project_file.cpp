@@ -10,6 +10,7 @@
 #include <QRegularExpression>
 #include <QSaveFile>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -36,7 +37,12 @@ std::variant<LoadedProject, Error> loadProject(const QString& path)
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
         return Error{path, QString(), tr("cannot be read: %1").arg(file.errorString())};
-    const QByteArray data = file.read(maxFileBytes + 1);
+    // the size read is the file's (QIODevice::read(n) reserves n bytes first): one byte more
+    // tells that it grew since, and then the rest is read up to the limit
+    const qint64 expected = std::min<qint64>(info.size(), maxFileBytes);
+    QByteArray data = file.read(expected + 1);
+    if (data.size() > expected && file.error() == QFileDevice::NoError)
+        data += file.read(maxFileBytes + 1 - data.size());
     if (file.error() != QFileDevice::NoError)
         return Error{path, QString(), tr("cannot be read: %1").arg(file.errorString())};
     if (data.size() > maxFileBytes)
