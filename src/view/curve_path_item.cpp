@@ -126,9 +126,6 @@ void CurvePathItem::buildChunk(std::size_t chunk)
     const std::span<const engine::CubicBezier> first0 = c.segmentPieces(first), last1 = c.segmentPieces(last - 1);
     k.bounds = m_view->sceneRect(engine::controlBox(all.subspan(std::size_t(first0.data() - all.data()),
                                                          std::size_t(last1.data() + last1.size() - first0.data()))));
-    updateDetail(k, first);
-    if (k.detail.isEmpty())
-        buildPath(k, first);  // drawn flattened, a chunk needs no path until the zoom changes
     if (m_showComb)
         sampleCombOf(k, first);
 }
@@ -144,6 +141,16 @@ void CurvePathItem::buildPath(Chunk& chunk, int firstSegment) const
             path.cubicTo(m_view->toScene(z.c1), m_view->toScene(z.c2), m_view->toScene(z.p3));
         }
     chunk.path = path;
+}
+
+void CurvePathItem::prepareToDraw(Chunk& chunk, int firstSegment) const
+{
+    if (chunk.detailPixel == m_pixel)
+        return;
+    updateDetail(chunk, firstSegment);
+    if (chunk.detail.isEmpty() && chunk.path.isEmpty())
+        buildPath(chunk, firstSegment);  // drawn flattened, a chunk needs no path until the zoom changes
+    chunk.detailPixel = m_pixel;
 }
 
 void CurvePathItem::updateDetail(Chunk& chunk, int firstSegment) const
@@ -238,17 +245,12 @@ void CurvePathItem::setPixelSize(double sceneUnitsPerPixel)
 {
     if (sceneUnitsPerPixel == m_pixel)
         return;
-    m_pixel = sceneUnitsPerPixel;
-    for (std::size_t k = 0; k < m_chunks.size(); ++k) {
-        Chunk& chunk = m_chunks[k];
-        const int first = int(k) * segmentsPerChunk;
-        updateDetail(chunk, first);
-        if (chunk.detail.isEmpty() && chunk.path.isEmpty() && chunk.segments > 0)
-            buildPath(chunk, first);
-        if (m_showComb)
-            sampleCombOf(chunk, first);  // needles a few pixels apart at every zoom
+    m_pixel = sceneUnitsPerPixel;  // each chunk's detail follows when it is next painted
+    if (m_showComb) {
+        for (std::size_t k = 0; k < m_chunks.size(); ++k)
+            sampleCombOf(m_chunks[k], int(k) * segmentsPerChunk);  // needles a few pixels apart at every zoom
+        updateCombMax();
     }
-    updateCombMax();
     changed({}, false);
 }
 
@@ -370,13 +372,19 @@ void CurvePathItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* opt
         halo.setCapStyle(Qt::RoundCap);
         halo.setJoinStyle(Qt::RoundJoin);
         painter->setPen(halo);
-        for (const Chunk& c : m_chunks)
-            if (exposed.intersects(inflated(c.bounds, reach)))
-                c.detail.isEmpty() ? painter->drawPath(c.path) : painter->drawPolyline(c.detail);
+        for (std::size_t k = 0; k < m_chunks.size(); ++k) {
+            Chunk& c = m_chunks[k];
+            if (!exposed.intersects(inflated(c.bounds, reach)))
+                continue;
+            prepareToDraw(c, int(k) * segmentsPerChunk);
+            c.detail.isEmpty() ? painter->drawPath(c.path) : painter->drawPolyline(c.detail);
+        }
     }
-    for (const Chunk& c : m_chunks) {
+    for (std::size_t k = 0; k < m_chunks.size(); ++k) {
+        Chunk& c = m_chunks[k];
         if (!exposed.intersects(inflated(c.bounds, reach)))
             continue;
+        prepareToDraw(c, int(k) * segmentsPerChunk);
         if (c.detail.isEmpty()) {
             painter->setPen(pen);
             painter->drawPath(c.path);

@@ -5,8 +5,9 @@
 // the comb, points for the polygon), so a local edit rebuilds and repaints only the chunks it
 // touched, with the polygon and comb shown too, and paint() draws only the exposed chunks.
 // Level of detail: where a chunk's segments are only a few pixels long on screen, it is drawn
-// from its exact flattening to 0.2 pixel, cached for the zoom. paint() only paints: every
-// geometry computation happens in the refresh functions and setPixelSize().
+// from its exact flattening to 0.2 pixel, cached for the zoom. A chunk's flattening or path is
+// made when it is first painted at a zoom (so opening or zooming costs what is seen, once);
+// everything that decides the bounds happens in the refresh functions and setPixelSize().
 
 #include "model/document.h"
 #include "view/curvature_comb.h"
@@ -57,6 +58,7 @@ private:
         QRectF bounds;      // of the control points: holds the curve
         int segments = 0;
         QPolygonF detail;  // the flattening drawn at this zoom, or empty to draw the path
+        double detailPixel = 0.0;  // the zoom detail and path were made for (0: not yet)
         CombRun comb;
         QPainterPath combPath;
         [[nodiscard]] QRectF extent() const;  // everything the chunk draws
@@ -67,6 +69,7 @@ private:
     };
     [[nodiscard]] const engine::PiecewiseCurve* curve() const;
     void buildChunk(std::size_t chunk);
+    void prepareToDraw(Chunk& chunk, int firstSegment) const;  // detail or path, for this zoom
     void updateDetail(Chunk& chunk, int firstSegment) const;
     void buildPath(Chunk& chunk, int firstSegment) const;
     void sampleCombOf(Chunk& chunk, int firstSegment) const;

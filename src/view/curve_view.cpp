@@ -52,6 +52,10 @@ CurveView::CurveView(CurveScene* scene, QWidget* parent) : QGraphicsView(scene, 
     setFocusPolicy(Qt::StrongFocus);
     setBackgroundBrush(Qt::white);
     setCacheMode(QGraphicsView::CacheNone);
+    // Qt would save and restore the painter around every item (a heap-allocated state each, a
+    // tenth of the first paint of 100,000 curves); every item here sets the pen, brush and hints
+    // it draws with and saves around any other change, and so does the background
+    setOptimizationFlag(QGraphicsView::DontSavePainterState);
     // another plane: the name in the corner, and what is in view, change
     connect(scene, &CurveScene::planeChanged, this, [this] {
         viewport()->update();
@@ -355,6 +359,7 @@ void CurveView::drawBackground(QPainter* painter, const QRectF& rect)
     painter->fillRect(rect, Qt::white);
     if (!m_showGrid)
         return;
+    painter->save();  // the items start from the view's hints (antialiased), not the grid's
     const double minor = drawnGridStep();
     const double major = minor * 10.0;  // as the labels (drawForeground)
     auto lines = [&](double step, const QColor& color) {
@@ -376,6 +381,7 @@ void CurveView::drawBackground(QPainter* painter, const QRectF& rect)
     painter->setPen(axes);
     painter->drawLine(QLineF(0, rect.top(), 0, rect.bottom()));
     painter->drawLine(QLineF(rect.left(), 0, rect.right(), 0));
+    painter->restore();
 }
 
 QFont CurveView::labelFont() const
