@@ -1,7 +1,9 @@
 #include "view/curve_groups.h"
 
-#include <QGraphicsItem>
+#include "view/scene_coordinates.h"
+
 #include <QGraphicsScene>
+#include <QStyleOptionGraphicsItem>
 
 #include <algorithm>
 
@@ -12,15 +14,44 @@ namespace {
 constexpr int filledRows = 256;  // a group's rows when the items come all at once or at the end
 constexpr int largestRows = 1024;  // a group that grows past this by insertions is split
 
-// A parent that draws nothing: its children are indexed, painted and hit on their own.
-class GroupItem final : public QGraphicsItem {
-public:
-    GroupItem() { setFlag(ItemHasNoContents); }
-    [[nodiscard]] QRectF boundingRect() const override { return {}; }
-    void paint(QPainter*, const QStyleOptionGraphicsItem*, QWidget*) override {}
-};
-
 }  // namespace
+
+CurveLayer::CurveLayer()
+{
+    setFlag(ItemUsesExtendedStyleOption);  // the exposed rectangle, not the whole layer
+}
+
+int CurveLayer::type() const
+{
+    return CurveLayerType;
+}
+
+void CurveLayer::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget)
+{
+    const QRectF exposed = option->exposedRect;
+    for (QGraphicsItem* child : childItems())  // by z: the rows' order
+        if ((child->flags() & ItemHasNoContents) && child->isVisible() && child->boundingRect().intersects(exposed))
+            child->paint(painter, option, widget);
+}
+
+void CurveLayer::hold(const QRectF& childBounds)
+{
+    if (childBounds.isEmpty() || m_bounds.contains(childBounds))
+        return;
+    prepareGeometryChange();
+    m_bounds = m_bounds.isEmpty() ? childBounds : m_bounds.united(childBounds);
+}
+
+void CurveLayer::fitChildren()
+{
+    QRectF bounds;
+    for (const QGraphicsItem* child : childItems())
+        bounds = bounds.united(child->boundingRect());
+    if (bounds == m_bounds)
+        return;
+    prepareGeometryChange();
+    m_bounds = bounds;
+}
 
 void CurveGroups::clear()
 {
@@ -32,7 +63,7 @@ void CurveGroups::clear()
 void CurveGroups::fill(const std::vector<QGraphicsItem*>& items)
 {
     for (std::size_t at = 0; at < items.size(); at += filledRows) {
-        auto* group = new GroupItem;
+        auto* group = new CurveLayer;
         group->setZValue(double(at));
         const std::size_t end = std::min(items.size(), at + filledRows);
         for (std::size_t k = at; k < end; ++k)
@@ -56,7 +87,7 @@ CurveGroups::Place CurveGroups::placeOf(int row) const
 
 std::size_t CurveGroups::newGroup(std::size_t at)
 {
-    auto* group = new GroupItem;
+    auto* group = new CurveLayer;
     m_scene.addItem(group);
     m_groups.insert(m_groups.begin() + std::ptrdiff_t(at), {group, 0});
     return at;
@@ -89,6 +120,7 @@ void CurveGroups::split(std::size_t g)
         children[k]->setParentItem(m_groups[upper].item);
     m_groups[upper].rows = int(children.size() - keep);
     m_groups[g].rows -= m_groups[upper].rows;
+    m_groups[g].item->fitChildren();
 }
 
 void CurveGroups::insert(int row, QGraphicsItem* item)
@@ -101,8 +133,10 @@ void CurveGroups::insert(int row, QGraphicsItem* item)
 
 void CurveGroups::dropIfEmpty(std::size_t g)
 {
-    if (m_groups[g].rows > 0)
+    if (m_groups[g].rows > 0) {
+        m_groups[g].item->fitChildren();  // a row left: its bounds may shrink
         return;
+    }
     delete m_groups[g].item;
     m_groups.erase(m_groups.begin() + std::ptrdiff_t(g));
 }

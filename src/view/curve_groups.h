@@ -4,13 +4,32 @@
 // more than the drag it repaints (2.7 ms a frame); under groups it visits the groups and the
 // children of the one group that changed. A group's rows stay consecutive, so stacking the groups
 // by their first row and the children by their own row keeps the document's order.
+// A group paints its curves itself (CurveLayer): Qt keeps bookkeeping for every item it paints
+// (on Qt 6.4 a hash of its painted rectangle per view, 1.3 KB an item, made at its first paint,
+// 0.5 s and 134 MB for 100,000 curves on this machine), so it paints a few hundred layers instead.
+
+#include <QGraphicsItem>
 
 #include <vector>
 
-class QGraphicsItem;
 class QGraphicsScene;
 
 namespace curves::view {
+
+// The item of a group: its bounds hold its children's, and it draws the children that say they
+// are drawn by it (ItemHasNoContents: Qt does not paint them), in their stacking order.
+class CurveLayer final : public QGraphicsItem {
+public:
+    CurveLayer();
+    [[nodiscard]] int type() const override;
+    [[nodiscard]] QRectF boundingRect() const override { return m_bounds; }
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
+    void hold(const QRectF& childBounds);  // grows to hold a child's bounds (only ever grows)
+    void fitChildren();                    // the children's bounds exactly, after some left
+
+private:
+    QRectF m_bounds;
+};
 
 class CurveGroups {
 public:
@@ -33,7 +52,7 @@ public:
 
 private:
     struct Group {
-        QGraphicsItem* item = nullptr;
+        CurveLayer* item = nullptr;
         int rows = 0;
     };
     // The group holding row `row`, and that group's first row.

@@ -1,5 +1,7 @@
 #include "view/curve_path_item.h"
 
+#include "view/curve_groups.h"
+
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
 
@@ -33,6 +35,43 @@ CurvePathItem::CurvePathItem(const model::Document& document, model::CurveId id,
     refresh();
 }
 
+void CurvePathItem::choosePainter()
+{
+    const bool layered = parentItem() && parentItem()->type() == CurveLayerType;
+    setFlag(ItemHasNoContents, layered && cacheMode() == NoCache);
+}
+
+void CurvePathItem::repaint(const QRectF& area)
+{
+    if (!drawnByLayer()) {
+        update(area);
+        return;
+    }
+    const QRectF r = area.isNull() ? m_bounds : area;
+    if (QGraphicsItem* layer = parentItem(); layer && !r.isEmpty())
+        layer->update(r);
+}
+
+QVariant CurvePathItem::itemChange(GraphicsItemChange change, const QVariant& value)
+{
+    switch (change) {
+    case ItemParentHasChanged:
+        choosePainter();
+        if (drawnByLayer())
+            static_cast<CurveLayer*>(parentItem())->hold(m_bounds);
+        repaint();
+        break;
+    case ItemVisibleHasChanged:
+    case ItemZValueHasChanged:  // Qt repaints what it paints itself; a layer's curve is repainted here
+        if (drawnByLayer())
+            repaint();
+        break;
+    default:
+        break;
+    }
+    return QGraphicsItem::itemChange(change, value);
+}
+
 const engine::PiecewiseCurve* CurvePathItem::curve() const
 {
     return m_document.solved(m_id);
@@ -40,6 +79,8 @@ const engine::PiecewiseCurve* CurvePathItem::curve() const
 
 void CurvePathItem::refresh()
 {
+    if (drawnByLayer())
+        repaint();  // where it was, whoever draws it next
     const engine::PiecewiseCurve* c = curve();
     const std::size_t segments = c ? std::size_t(c->segmentCount()) : 0;
     m_solved = c != nullptr;
@@ -47,6 +88,7 @@ void CurvePathItem::refresh()
     // a dense curve is painted once into a pixmap of what the view shows, and repainted there
     // only where it changes: a repaint of the window is then a copy (48 ms to 1 ms at 1e6 points)
     setCacheMode(segments >= cachedSegments ? DeviceCoordinateCache : NoCache);
+    choosePainter();
     for (std::size_t k = 0; k < m_chunks.size(); ++k)
         buildChunk(k);
     rebuildPolygon();
@@ -232,13 +274,19 @@ void CurvePathItem::changed(const QRectF& dirty, bool whole)
     // growing bounds grow with room to spare, so a drag outwards does not repaint every step
     if (whole || !m_bounds.contains(needed)) {
         const double grow = whole ? 0.0 : 0.1 * std::max(needed.width(), needed.height());
+        const QRectF old = m_bounds;
         prepareGeometryChange();
         m_bounds = inflated(needed, grow);
-        update();
+        if (drawnByLayer()) {
+            static_cast<CurveLayer*>(parentItem())->hold(m_bounds);
+            repaint(old.united(m_bounds));  // Qt repaints where an item it paints was; a layer's curve says so
+        } else {
+            update();
+        }
         return;
     }
     if (!dirty.isNull())
-        update(inflated(dirty, pad));
+        repaint(inflated(dirty, pad));
 }
 
 void CurvePathItem::setPixelSize(double sceneUnitsPerPixel)
@@ -297,7 +345,7 @@ void CurvePathItem::setCurrent(bool current)
     if (current == m_current)
         return;
     m_current = current;
-    update();
+    repaint();
 }
 
 void CurvePathItem::setHighlighted(bool on)
@@ -305,7 +353,7 @@ void CurvePathItem::setHighlighted(bool on)
     if (on == m_highlighted)
         return;
     m_highlighted = on;
-    update();
+    repaint();
 }
 
 QRectF CurvePathItem::boundingRect() const

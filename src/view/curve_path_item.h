@@ -46,7 +46,10 @@ public:
     [[nodiscard]] long long chunkBuilds() const noexcept { return m_chunkBuilds; }
 
     [[nodiscard]] QRectF boundingRect() const override;
+    // Under a CurveLayer a curve is drawn by it (Qt paints the layer, not each curve), unless it
+    // is dense enough to keep a pixmap cache of its own; paint() draws it either way.
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
+    [[nodiscard]] bool drawnByLayer() const { return flags() & ItemHasNoContents; }
 
     static constexpr int segmentsPerChunk = 64;  // small: a local edit repaints little
     static constexpr int cachedSegments = 4096;  // from this many on, painted through a device pixmap cache
@@ -67,7 +70,10 @@ private:
         QPainterPath path;
         QRectF bounds;
     };
+    QVariant itemChange(GraphicsItemChange change, const QVariant& value) override;
     [[nodiscard]] const engine::PiecewiseCurve* curve() const;
+    void choosePainter();  // the layer, or the item itself (cached)
+    void repaint(const QRectF& area = {});  // where the curve is drawn (null: all of it)
     void buildChunk(std::size_t chunk);
     void prepareToDraw(Chunk& chunk, int firstSegment) const;  // detail or path, for this zoom
     void updateDetail(Chunk& chunk, int firstSegment) const;

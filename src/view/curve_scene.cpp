@@ -78,6 +78,8 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
     });
     connect(&document, &Document::curveRemoved, this, [this](model::CurveId id, int row) {
         if (auto it = m_items.find(id); it != m_items.end()) {
+            if (QGraphicsItem* layer = it->second->parentItem())
+                layer->update(it->second->boundingRect());  // Qt repaints only where it painted the item itself
             delete it->second;
             m_items.erase(it);
             m_groups.remove(row);

@@ -54,6 +54,6 @@ inline constexpr Projection topView{};
 inline const QColor activePaneColor(60, 130, 220);  // the frame of the active one of Four Views
 
 enum ItemType { CurvePathItemType = 65536 + 1, HandlesItemType, JointMarksItemType, KindGhostsItemType, MeasureItemType, SnapMarkItemType,
-               TransformFrameItemType };
+               TransformFrameItemType, CurveLayerType };
 
 }  // namespace curves::view

@@ -1,11 +1,13 @@
 // The curve items live under group items of consecutive rows (view/curve_groups.h): through
 // every insertion, removal, reordering, undo and new document the scene stacks the curves in
 // the document's row order, every curve has exactly one item, and the scene's top level holds a
-// few hundred groups at most, not an item a curve. A click still finds the curve under it.
+// few hundred groups at most, not an item a curve. A click still finds the curve under it, and
+// what the canvas shows after an edit equals a fresh paint (groups draw their curves).
 
 #include "support/view_support.h"
 
 #include <QRandomGenerator>
+#include <QScreen>
 
 using namespace curves;
 using engine::Vec3;
@@ -84,7 +86,77 @@ private:
         return largest;
     }
 
+    // What the viewport shows now (the backing store, with whatever partial repaints left in
+    // it), and what a full paint of it shows.
+    static QImage shown(view::CurveView& view)
+    {
+        const QPoint at = view.viewport()->mapTo(view.window(), QPoint(0, 0));
+        const QSize size = view.viewport()->size();
+        return view.screen()->grabWindow(view.window()->winId(), at.x(), at.y(), size.width(), size.height()).toImage()
+            .convertToFormat(QImage::Format_RGB32);
+    }
+    static QImage paintedAfresh(view::CurveView& view)
+    {
+        return view.viewport()->grab().toImage().convertToFormat(QImage::Format_RGB32);
+    }
+    static int differingPixels(const QImage& a, const QImage& b)
+    {
+        if (a.size() != b.size())
+            return -1;
+        int n = 0;
+        for (int y = 0; y < a.height(); ++y)
+            for (int x = 0; x < a.width(); ++x)
+                n += a.pixel(x, y) != b.pixel(x, y);
+        return n;
+    }
+
 private slots:
+    // Groups draw their curves (Qt paints the group, not each curve): every change repaints
+    // where the curve was and is, so what is shown after it equals a fresh paint.
+    void repaintsAfterEditsEqualAFreshPaint()
+    {
+        test::Canvas canvas;
+        model::Project p;
+        for (int i = 0; i < 600; ++i)
+            p.curves.push_back(smallCurve(i));
+        canvas.doc.reset(p);
+        canvas.view->zoomToFit();
+        QTest::qWait(50);
+        const auto settledMatches = [&](const char* step) {
+            QCoreApplication::processEvents();
+            QTest::qWait(20);
+            const int differ = differingPixels(shown(*canvas.view), paintedAfresh(*canvas.view));
+            if (differ != 0)
+                qWarning("%s: %d pixels differ from a fresh paint", step, differ);
+            return differ == 0;
+        };
+        QVERIFY(settledMatches("opened"));
+        canvas.selection.setCurrentCurve(canvas.doc.curveAt(300).id);
+        QVERIFY(settledMatches("made current"));
+        // edits of a curve that is not the current one: no handles repaint round it
+        const model::CurveId other = canvas.doc.curveAt(200).id;
+        canvas.editor.setPointCoordinates(other, 1, canvas.doc.curve(other)->spec.points[1] + Vec3(40, 25, 0));
+        QVERIFY(settledMatches("a point moved far"));
+        canvas.doc.undoStack().undo();
+        QVERIFY(settledMatches("undone"));
+        model::CurveStyle style = canvas.doc.curve(other)->style;
+        style.color = QColor(200, 30, 200);
+        style.width = 3.0;
+        canvas.editor.setStyle(other, style);
+        QVERIFY(settledMatches("restyled"));
+        canvas.editor.setVisible(other, false);
+        QVERIFY(settledMatches("hidden"));
+        canvas.doc.undoStack().undo();
+        QVERIFY(settledMatches("shown again"));
+        canvas.editor.removeCurves({canvas.doc.curveAt(301).id});
+        QVERIFY(settledMatches("another removed"));
+        canvas.editor.moveCurve(canvas.doc.curveAt(10).id, 500);
+        QVERIFY(settledMatches("a curve restacked"));
+        canvas.doc.undoStack().undo();
+        canvas.doc.undoStack().undo();
+        QVERIFY(settledMatches("both undone"));
+    }
+
     void stackingFollowsTheRowsThroughEveryEdit()
     {
         test::Canvas canvas;
