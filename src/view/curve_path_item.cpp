@@ -41,15 +41,20 @@ void CurvePathItem::choosePainter()
     setFlag(ItemHasNoContents, layered && cacheMode() == NoCache);
 }
 
+CurveLayer* CurvePathItem::layer() const
+{
+    return drawnByLayer() ? static_cast<CurveLayer*>(parentItem()) : nullptr;
+}
+
 void CurvePathItem::repaint(const QRectF& area)
 {
-    if (!drawnByLayer()) {
+    CurveLayer* drawer = layer();
+    if (!drawer) {
         update(area);
         return;
     }
-    const QRectF r = area.isNull() ? m_bounds : area;
-    if (QGraphicsItem* layer = parentItem(); layer && !r.isEmpty())
-        layer->update(r);
+    if (const QRectF r = area.isNull() ? m_bounds : area; !r.isEmpty())
+        drawer->update(r);
 }
 
 QVariant CurvePathItem::itemChange(GraphicsItemChange change, const QVariant& value)
@@ -57,8 +62,8 @@ QVariant CurvePathItem::itemChange(GraphicsItemChange change, const QVariant& va
     switch (change) {
     case ItemParentHasChanged:
         choosePainter();
-        if (drawnByLayer())
-            static_cast<CurveLayer*>(parentItem())->hold(m_bounds);
+        if (CurveLayer* drawer = layer())
+            drawer->hold(m_bounds);
         repaint();
         break;
     case ItemVisibleHasChanged:
@@ -277,8 +282,8 @@ void CurvePathItem::changed(const QRectF& dirty, bool whole)
         const QRectF old = m_bounds;
         prepareGeometryChange();
         m_bounds = inflated(needed, grow);
-        if (drawnByLayer()) {
-            static_cast<CurveLayer*>(parentItem())->hold(m_bounds);
+        if (CurveLayer* drawer = layer()) {
+            drawer->hold(m_bounds);
             repaint(old.united(m_bounds));  // Qt repaints where an item it paints was; a layer's curve says so
         } else {
             update();

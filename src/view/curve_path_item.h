@@ -19,6 +19,8 @@
 
 namespace curves::view {
 
+class CurveLayer;
+
 class CurvePathItem final : public QGraphicsItem {
 public:
     // `view` (the scene's) says which plane the curve is seen in; it outlives the item.
@@ -73,6 +75,7 @@ private:
     QVariant itemChange(GraphicsItemChange change, const QVariant& value) override;
     [[nodiscard]] const engine::PiecewiseCurve* curve() const;
     void choosePainter();  // the layer, or the item itself (cached)
+    [[nodiscard]] CurveLayer* layer() const;  // the layer drawing the curve, if one does
     void repaint(const QRectF& area = {});  // where the curve is drawn (null: all of it)
     void buildChunk(std::size_t chunk);
     void prepareToDraw(Chunk& chunk, int firstSegment) const;  // detail or path, for this zoom

@@ -21,6 +21,14 @@ model::CurveData smallCurve(int i)
                            QStringLiteral("c%1").arg(i));
 }
 
+model::Project smallCurves(int count)
+{
+    model::Project p;
+    for (int i = 0; i < count; ++i)
+        p.curves.push_back(smallCurve(i));
+    return p;
+}
+
 }  // namespace
 
 class CurveGroupsTest final : public QObject {
@@ -116,10 +124,7 @@ private slots:
     void repaintsAfterEditsEqualAFreshPaint()
     {
         test::Canvas canvas;
-        model::Project p;
-        for (int i = 0; i < 600; ++i)
-            p.curves.push_back(smallCurve(i));
-        canvas.doc.reset(p);
+        canvas.doc.reset(smallCurves(600));
         canvas.view->zoomToFit();
         QTest::qWait(50);
         const auto settledMatches = [&](const char* step) {
@@ -226,10 +231,7 @@ private slots:
     void aNewDocumentRegroupsAndClicksFindTheCurve()
     {
         test::Canvas canvas;
-        model::Project p;
-        for (int i = 0; i < 2000; ++i)
-            p.curves.push_back(smallCurve(i));
-        canvas.doc.reset(p);
+        canvas.doc.reset(smallCurves(2000));
         QCOMPARE(stacked(*canvas.scene), rows(canvas.doc));
         QVERIFY(topLevelItems(*canvas.scene) < 30);
         // the curve under a point of it is found through its group
