@@ -457,12 +457,12 @@ private:
         if (declared != 0 && dimension != 0 && declared != dimension)
             bail();
         spec.dimension = declared != 0 ? declared : dimension == 0 ? 2 : dimension;
-        if (deferred[2]) {  // other kinds ignore their nodes, which must still be a string to be sure of them
+        if (deferred[2]) {  // other kinds ignore their nodes, which must still be a string of valid UTF-8
             m_in.seek(deferred[2]);
             if (spec.kind == engine::CurveKind::Bezier)
                 spec.nodes = nodeTypes(spec);
             else
-                m_in.rawString();
+                m_in.string();
         }
         m_in.seek(after);
         engine::fitNodes(spec);

@@ -173,6 +173,13 @@ private slots:
         QTest::newRow("trailing comma") << QByteArray(base).replace("[3, -1]\n", "[3, -1],\n") << false;
         QTest::newRow("leading zero") << QByteArray(base).replace("[3, -1]", "[03, -1]") << false;
         QTest::newRow("control character") << QByteArray(base).replace("\"Sample\"", "\"Sam\x01ple\"") << false;
+        QTest::newRow("bad UTF-8 in a name") << QByteArray(base).replace("\"Sample\"", "\"Sam\x9dple\"") << false;
+        QTest::newRow("bad UTF-8 in nodes of another kind") << QByteArray(base).replace("\"kind\": \"natural\",", "\"kind\": \"natural\", \"nodes\": \"\x9ds\",") << false;
+        QTest::newRow("bad UTF-8 in an end before the points")
+            << QByteArray(base).replace("\"kind\": \"function\",", "\"start\": {\"slope\": 0.5, \"condition\": \"\xc0\x80\"}, \"kind\": \"function\",")
+                   .replace("\"start\": {\"condition\": \"clamped\", \"slope\": 0.5},\n", "")
+            << false;
+        QTest::newRow("an encoded surrogate in a key") << QByteArray(base).replace("\"title\"", "\"\xed\xa0\x80\": 1, \"title\"") << false;
         QTest::newRow("text after the end") << base + "x" << false;
         QTest::newRow("version 2") << QByteArray(base).replace("\"version\": 1", "\"version\": 2") << false;
         QTest::newRow("deep nodes of another kind")
