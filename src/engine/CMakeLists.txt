@@ -26,6 +26,7 @@ add_library(curves_engine STATIC
     local_spline.cpp
     nearest_point.cpp
     nurbs.cpp
+    piece_source.cpp
     piecewise_curve.cpp
     polynomial.cpp
     polynomial_pieces.cpp

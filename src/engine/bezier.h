@@ -30,6 +30,7 @@ struct CubicBezier {
     // The piece between parameters t0 < t1, reparameterized to [0, 1] (exact).
     [[nodiscard]] CubicBezier subsegment(double t0, double t1) const;
     [[nodiscard]] CubicBezier reversed() const { return {p3, c2, c1, p0}; }
+    [[nodiscard]] bool allFinite() const { return p0.allFinite() && c1.allFinite() && c2.allFinite() && p3.allFinite(); }
 
     friend bool operator==(const CubicBezier&, const CubicBezier&) = default;
 };

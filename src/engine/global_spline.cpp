@@ -27,15 +27,37 @@ private:
     double m_lastUpper = 0.0, m_lastZ = 0.0;
 };
 
+// The workspace of a solve that keeps only the tangents: x(i) is the output, the eliminated
+// super-diagonal and the cyclic z_i are scratch (freed on return), and of the knot intervals only
+// the last and the latest two are ever read again by the rows.
+class TangentWorkspace {
+public:
+    TangentWorkspace(std::vector<Vec3>& tangents, std::size_t n, bool closed)
+        : m_x(tangents.data()), m_upper(n), m_z(closed ? n : 0), m_last(n - 1)
+    {
+    }
+    Vec3& x(std::size_t i) { return m_x[i]; }
+    double& upper(std::size_t i) { return m_upper[i]; }
+    double& z(std::size_t i) { return m_z[i]; }
+    double& h(std::size_t i) { return i == m_last ? m_lastH : m_h[i & 1]; }
+
+private:
+    Vec3* m_x;
+    std::vector<double> m_upper, m_z;
+    std::size_t m_last;
+    double m_lastH = 0.0;
+    double m_h[2] = {0.0, 0.0};
+};
+
 struct Ends {
     std::optional<Vec3> start, end;  // clamped derivatives; empty: natural (P'' = 0)
 };
 
 // Rows of the tangent system in order; each knot interval and slope Δ_i / h_i is computed once.
-template <typename Knot>
+template <typename Knot, typename Work>
 class TangentRows {
 public:
-    TangentRows(const CurveSpec& spec, const Ends& ends, SegmentWorkspace& work, Knot knot)
+    TangentRows(const CurveSpec& spec, const Ends& ends, Work& work, Knot knot)
         : m_p(spec.points), m_n(spec.points.size()), m_closed(spec.closed), m_dimension(spec.dimension), m_ends(ends),
           m_work(work), m_knot(knot)
     {
@@ -81,10 +103,38 @@ private:
     int m_dimension;
     bool m_valid = true;
     const Ends& m_ends;
-    SegmentWorkspace& m_work;
+    Work& m_work;
     Knot m_knot;
     Vec3 m_previousSlope = Vec3::Zero();
 };
+
+// Solves the tangent system into `work` and says whether every knot interval was positive; the
+// tangent of point i is then tangent(spec, work, f, i).
+template <typename Knot, typename Work>
+bool solveIn(const CurveSpec& spec, const Ends& ends, Work& work, Knot knot, Vec3& f)
+{
+    const std::size_t n = spec.points.size();
+    TangentRows<Knot, Work> rows(spec, ends, work, knot);
+    f = Vec3::Zero();
+    if (spec.closed)
+        f = solveCyclicTridiagonalIn(n, rows, work);
+    else
+        solveTridiagonalIn(n, rows, work);
+    return rows.valid();
+}
+
+template <typename Work>
+Vec3 tangent(const CurveSpec& spec, Work& work, const Vec3& f, std::size_t i)
+{
+    return spec.closed ? Vec3(work.x(i) - work.z(i) * f) : work.x(i);
+}
+
+// Segment i, points i and next with their tangents and knot interval h.
+CubicBezier hermiteSegment(const std::vector<Vec3>& p, std::size_t i, std::size_t next, const Vec3& d, const Vec3& dNext, double h)
+{
+    const double third = h * (1.0 / 3.0);
+    return {p[i], p[i] + third * d, p[next] - third * dNext, p[next]};
+}
 
 // Solves for the tangents inside `segments` and turns each slot into its Hermite piece; false if
 // a knot interval was not positive or the solution is not finite (0 * x is 0 for every finite x,
@@ -96,30 +146,48 @@ bool solveInto(const CurveSpec& spec, const Ends& ends, std::vector<CubicBezier>
     const std::size_t n = p.size();
     segments.resize(spec.closed ? n : n - 1);
     SegmentWorkspace work(segments);
-    TangentRows<Knot> rows(spec, ends, work, knot);
-    Vec3 f = Vec3::Zero();
-    if (spec.closed)
-        f = solveCyclicTridiagonalIn(n, rows, work);
-    else
-        solveTridiagonalIn(n, rows, work);
-    auto tangent = [&](std::size_t i) { return spec.closed ? Vec3(work.x(i) - work.z(i) * f) : work.x(i); };
-    const Vec3 firstTangent = tangent(0);  // slot 0 is overwritten before a closed curve's last segment
+    Vec3 f;
+    const bool valid = solveIn(spec, ends, work, knot, f);
+    const Vec3 firstTangent = tangent(spec, work, f, 0);  // slot 0 is overwritten before a closed curve's last segment
     if (tangents) {
         tangents->resize(n);
         for (std::size_t i = 0; i < n; ++i)
-            (*tangents)[i] = tangent(i);
+            (*tangents)[i] = tangent(spec, work, f, i);
     }
     Vec3 d = firstTangent;
     double probe = 0.0;
     for (std::size_t i = 0; i < segments.size(); ++i) {
         const std::size_t next = i + 1 < n ? i + 1 : 0;
-        const Vec3 dNext = next == 0 ? firstTangent : tangent(next);
-        const double third = work.h(i) * (1.0 / 3.0);
-        segments[i] = {p[i], p[i] + third * d, p[next] - third * dNext, p[next]};
+        const Vec3 dNext = next == 0 ? firstTangent : tangent(spec, work, f, next);
+        segments[i] = hermiteSegment(p, i, next, d, dNext, work.h(i));
         probe += 0.0 * (segments[i].c1.sum() + segments[i].c2.sum());
         d = dNext;
     }
-    return probe == 0.0 && rows.valid();
+    return probe == 0.0 && valid;
+}
+
+// The tangents alone, in their own vector; empty if a knot interval was not positive or the
+// solution is not finite.
+template <typename Knot>
+std::vector<Vec3> solveTangents(const CurveSpec& spec, const Ends& ends, Knot knot)
+{
+    const std::size_t n = spec.points.size();
+    std::vector<Vec3> tangents(n);
+    bool valid = false;
+    {
+        TangentWorkspace work(tangents, n, spec.closed);
+        Vec3 f;
+        valid = solveIn(spec, ends, work, knot, f);
+        double probe = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            tangents[i] = tangent(spec, work, f, i);
+            probe += 0.0 * tangents[i].sum();
+        }
+        valid = valid && probe == 0.0;
+    }
+    if (!valid)
+        tangents.clear();
+    return tangents;
 }
 
 Ends clampedDerivatives(const CurveSpec& spec)
@@ -142,20 +210,28 @@ Ends clampedSlopes(const CurveSpec& spec)
     return ends;
 }
 
+auto naturalKnot(Parameterization param)
+{
+    return [param](const Vec3& a, const Vec3& b) { return knotInterval(a, b, param); };
+}
+
+double functionKnot(const Vec3& a, const Vec3& b)
+{
+    return b.x() - a.x();
+}
+
 }  // namespace
 
 std::vector<CubicBezier> naturalSplineSegments(const CurveSpec& spec, std::vector<CubicBezier> storage, std::vector<Vec3>* tangents)
 {
-    const Parameterization param = spec.parameterization;
-    if (!solveInto(spec, clampedDerivatives(spec), storage,
-                   [param](const Vec3& a, const Vec3& b) { return knotInterval(a, b, param); }, tangents))
+    if (!solveInto(spec, clampedDerivatives(spec), storage, naturalKnot(spec.parameterization), tangents))
         storage.clear();
     return storage;
 }
 
 std::vector<CubicBezier> functionSplineSegments(const CurveSpec& spec, std::vector<CubicBezier> storage, std::vector<Vec3>* tangents)
 {
-    if (!solveInto(spec, clampedSlopes(spec), storage, [](const Vec3& a, const Vec3& b) { return b.x() - a.x(); }, tangents))
+    if (!solveInto(spec, clampedSlopes(spec), storage, functionKnot, tangents))
         storage.clear();
     const std::vector<Vec3>& p = spec.points;
     for (std::size_t i = 0; i < storage.size(); ++i) {  // x is linear in t: controls at the thirds
@@ -164,6 +240,27 @@ std::vector<CubicBezier> functionSplineSegments(const CurveSpec& spec, std::vect
         storage[i].c2.x() = p[i + 1].x() - h / 3.0;
     }
     return storage;
+}
+
+std::vector<Vec3> globalSplineTangents(const CurveSpec& spec)
+{
+    if (spec.kind == CurveKind::Function)
+        return solveTangents(spec, clampedSlopes(spec), functionKnot);
+    return solveTangents(spec, clampedDerivatives(spec), naturalKnot(spec.parameterization));
+}
+
+CubicBezier globalSplineSegment(const CurveSpec& spec, std::span<const Vec3> tangents, std::size_t i)
+{
+    const std::vector<Vec3>& p = spec.points;
+    const std::size_t next = i + 1 < p.size() ? i + 1 : 0;
+    if (spec.kind == CurveKind::Function) {
+        CubicBezier z = hermiteSegment(p, i, next, tangents[i], tangents[next], functionKnot(p[i], p[next]));
+        const double h = p[i + 1].x() - p[i].x();  // x is linear in t, as functionSplineSegments makes it
+        z.c1.x() = p[i].x() + h / 3.0;
+        z.c2.x() = p[i + 1].x() - h / 3.0;
+        return z;
+    }
+    return hermiteSegment(p, i, next, tangents[i], tangents[next], knotInterval(p[i], p[next], spec.parameterization));
 }
 
 }  // namespace curves::engine

@@ -14,6 +14,7 @@
 
 #include "engine/bezier.h"
 
+#include <span>
 #include <vector>
 
 namespace curves::engine {
@@ -27,5 +28,14 @@ namespace curves::engine {
 // sit exactly at the thirds of each interval, so x is linear in t. Tangents are d(x, y)/dx.
 [[nodiscard]] std::vector<CubicBezier> functionSplineSegments(const CurveSpec& spec, std::vector<CubicBezier> storage = {},
                                                               std::vector<Vec3>* tangents = nullptr);
+
+// The tangents D_i of a natural or function spec alone (24 bytes a point; the solve's scratch, 8
+// more a point or 16 closed, is freed on return), for a writer that makes the segments a few at a
+// time (piece_source.h). Empty when a knot interval is not positive or the solution not finite.
+[[nodiscard]] std::vector<Vec3> globalSplineTangents(const CurveSpec& spec);
+
+// Segment i of a natural or function spec from those tangents: bit for bit the segment
+// naturalSplineSegments or functionSplineSegments gives.
+[[nodiscard]] CubicBezier globalSplineSegment(const CurveSpec& spec, std::span<const Vec3> tangents, std::size_t i);
 
 }  // namespace curves::engine

@@ -8,22 +8,6 @@
 
 namespace curves::engine {
 
-namespace {
-
-bool isFinite(const CubicBezier& z)
-{
-    return z.p0.allFinite() && z.c1.allFinite() && z.c2.allFinite() && z.p3.allFinite();
-}
-
-SpecError overflowError()
-{
-    return SpecError{"points", -1,
-                     "the curve cannot be computed: its coordinates overflow (are some points "
-                     "extremely far apart, or extremely close together?)"};
-}
-
-}  // namespace
-
 BuildResult PiecewiseCurve::build(const CurveSpec& spec)
 {
     return assemble(spec, {});
@@ -64,7 +48,7 @@ BuildResult PiecewiseCurve::assemble(const CurveSpec& spec, std::vector<CubicBez
             curve.m_bezier[static_cast<std::size_t>(s)] = localSegment(spec, s);
     }
     if (!std::all_of(curve.m_bezier.begin(), curve.m_bezier.end(),
-                     [](const CubicBezier& z) { return isFinite(z); }))
+                     [](const CubicBezier& z) { return z.allFinite(); }))
         return overflowError();
     return curve;
 }
@@ -104,7 +88,7 @@ Rebuilt PiecewiseCurve::rebuild(PiecewiseCurve previous, const CurveSpec& spec, 
     for (int k = 0; k < range.count; ++k) {
         const int s = (range.first + k) % previous.m_segmentCount;
         const CubicBezier z = localSegment(spec, s);
-        if (!isFinite(z))
+        if (!z.allFinite())
             return {overflowError(), {}};
         previous.m_bezier[static_cast<std::size_t>(s)] = z;
     }

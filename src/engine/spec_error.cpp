@@ -30,4 +30,11 @@ std::string displayNumber(double value, int digits)
     return std::string(buffer, result.ptr);
 }
 
+SpecError overflowError()
+{
+    return SpecError{"points", -1,
+                     "the curve cannot be computed: its coordinates overflow (are some points "
+                     "extremely far apart, or extremely close together?)"};
+}
+
 }  // namespace curves::engine

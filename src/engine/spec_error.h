@@ -15,6 +15,9 @@ struct SpecError {
     friend bool operator==(const SpecError&, const SpecError&) = default;
 };
 
+// A curve whose solution or pieces are not finite.
+[[nodiscard]] SpecError overflowError();
+
 // Shortest text that reads back to the same double ("0.1", "2", "1e+300", "nan", "inf").
 [[nodiscard]] std::string formatNumber(double value);
 // A number for reading rather than for round trips: at most `digits` significant digits, no

@@ -21,6 +21,7 @@ foreach(test
         tst_curvature_profile
         tst_nurbs
         tst_fit
-        tst_bezier_nodes)
+        tst_bezier_nodes
+        tst_piece_source)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::engine)
 endforeach()
