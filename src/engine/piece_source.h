@@ -21,6 +21,8 @@ using PieceSourceResult = std::variant<PieceSource, SpecError>;
 
 class PieceSource {
 public:
+    PieceSource() = default;  // no pieces
+
     // Validates and solves as PiecewiseCurve::build() does, with the same errors, and checks that
     // every piece is finite (one pass making them all).
     [[nodiscard]] static PieceSourceResult make(const CurveSpec& spec);
@@ -47,8 +49,6 @@ public:
     static constexpr std::size_t blockSize = 4096;  // 384 KiB: within the second-level cache
 
 private:
-    PieceSource() = default;
-
     const CurveSpec* m_spec = nullptr;
     std::size_t m_count = 0;
     std::vector<Vec3> m_tangents;        // natural and function kinds

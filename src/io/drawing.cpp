@@ -33,23 +33,30 @@ Drawing collectDrawing(const model::Project& project, const ExportOptions& optio
                              std::find(options.selected.begin(), options.selected.end(), c.id) != options.selected.end());
         if (!chosen)
             continue;
-        engine::BuildResult built = engine::PiecewiseCurve::build(c.spec);
-        auto* curve = std::get_if<engine::PiecewiseCurve>(&built);
-        if (!curve || curve->bezier().empty()) {
-            const auto* e = std::get_if<engine::SpecError>(&built);
+        engine::PieceSourceResult made = engine::PieceSource::make(c.spec);
+        auto* source = std::get_if<engine::PieceSource>(&made);
+        if (!source || source->empty()) {
+            const auto* e = std::get_if<engine::SpecError>(&made);
             d.notes << tr("%1 is left out: %2").arg(c.name, e ? QString::fromStdString(e->describe()) : tr("it has no segments"));
             continue;
         }
-        DrawnCurve drawn{c.name, c.style.color, c.style.width, c.spec.closed, curve->isExact(), curve->approximationError(),
-                         {}, options.controlPoints ? c.spec.points : std::vector<engine::Vec3>{}};
-        if (projected) {
-            drawn.pieces = engine::viewed(curve->bezier(), orientation);
-            drawn.controlPoints = engine::viewed(drawn.controlPoints, orientation);
-            bounds.include(engine::boundingBox(drawn.pieces));
-        } else {
-            bounds.include(engine::boundingBox(*curve));
-            drawn.pieces = std::move(*curve).releaseBezier();  // the built curve is done with: no copy
-        }
+        DrawnCurve drawn;
+        drawn.name = c.name;
+        drawn.color = c.style.color;
+        drawn.width = c.style.width;
+        drawn.closed = c.spec.closed;
+        drawn.exact = source->isExact();
+        drawn.approximationError = source->approximationError();
+        drawn.source = std::move(*source);
+        if (projected)
+            drawn.view = orientation;
+        if (options.controlPoints)
+            drawn.controlPoints = projected ? engine::viewed(c.spec.points, orientation) : c.spec.points;
+        drawn.forEachBlock([&](std::span<const engine::CubicBezier> block) {  // the bounds, and whether it is flat
+            bounds.include(engine::boundingBox(block));
+            for (const engine::CubicBezier& z : block)
+                drawn.planar = drawn.planar && z.p0.z() == 0 && z.c1.z() == 0 && z.c2.z() == 0 && z.p3.z() == 0;
+        });
         if (!drawn.exact)
             d.notes << tr("%1 is a polynomial of degree above 3, exported as cubic pieces within %2 %3 of it")
                            .arg(c.name).arg(drawn.approximationError, 0, 'g', 3).arg(model::unitsName(project.units));
@@ -67,6 +74,21 @@ Drawing collectDrawing(const model::Project& project, const ExportOptions& optio
     d.maxX = bounds.max.x() + pad;
     d.maxY = bounds.max.y() + pad;
     return d;
+}
+
+std::vector<engine::CubicBezier> DrawnCurve::pieces() const
+{
+    std::vector<engine::CubicBezier> all;
+    all.reserve(pieceCount());
+    forEachBlock([&](std::span<const engine::CubicBezier> block) { all.insert(all.end(), block.begin(), block.end()); });
+    return all;
+}
+
+engine::Vec3 DrawnCurve::start() const
+{
+    std::vector<engine::CubicBezier> first;
+    source.piecesInto(0, 1, first);
+    return view ? view->apply(first.front().p0) : first.front().p0;
 }
 
 QString viewDisplayName(engine::StandardView view)

@@ -1,15 +1,20 @@
 #pragma once
 // What an export draws: the chosen curves of a project as their engine Bézier pieces, with style,
 // control points and bounds, collected once and used by every format (SVG, PDF, PNG, DXF and
-// printing), so that all of them carry the same exact geometry.
+// printing), so that all of them carry the same exact geometry. The pieces are made a block at a
+// time as a writer reaches them (engine/piece_source.h): a drawing of a million points holds its
+// knot tangents, not its million pieces. A drawing refers to the project it was collected from,
+// which must outlive it unchanged.
 
-#include "engine/bezier.h"
+#include "engine/piece_source.h"
 #include "engine/view_orientation.h"
 #include "model/project.h"
 
 #include <QRectF>
 #include <QStringList>
 
+#include <optional>
+#include <span>
 #include <vector>
 
 namespace curves::io {
@@ -44,9 +49,43 @@ struct DrawnCurve {
     double width = 0.35;  // document units
     bool closed = false;
     bool exact = true;    // false: a polynomial above degree 3, drawn within approximationError
+    bool planar = true;   // every piece lies in z = 0 of the view
     double approximationError = 0.0;
-    std::vector<engine::CubicBezier> pieces;
-    std::vector<engine::Vec3> controlPoints;
+    engine::PieceSource source;                     // the pieces, in the curve's own coordinates
+    std::optional<engine::ViewOrientation> view;    // how they are seen (none: as they are, the top view)
+    std::vector<engine::Vec3> controlPoints;        // in the view
+
+    [[nodiscard]] std::size_t pieceCount() const noexcept { return source.size(); }
+    // Calls visit(std::span<const engine::CubicBezier>) with consecutive blocks of the pieces in the
+    // view, first to last (a curve has at least one piece).
+    template <typename Visit>
+    void forEachBlock(Visit&& visit) const
+    {
+        if (!view) {
+            source.forEachBlock(visit);
+            return;
+        }
+        std::vector<engine::CubicBezier> seen;
+        source.forEachBlock([&](std::span<const engine::CubicBezier> block) {
+            seen.resize(block.size());
+            for (std::size_t i = 0; i < block.size(); ++i)
+                seen[i] = view->apply(block[i]);
+            visit(std::span<const engine::CubicBezier>(seen));
+        });
+    }
+    // Calls visit(const engine::CubicBezier&) for every piece in the view, in order.
+    template <typename Visit>
+    void forEachPiece(Visit&& visit) const
+    {
+        forEachBlock([&](std::span<const engine::CubicBezier> block) {
+            for (const engine::CubicBezier& z : block)
+                visit(z);
+        });
+    }
+    // Every piece at once (small drawings and tests; writers stream them).
+    [[nodiscard]] std::vector<engine::CubicBezier> pieces() const;
+    // Where the first piece starts.
+    [[nodiscard]] engine::Vec3 start() const;
 };
 
 // The axes a view shows, as in the export dialog: "Top (x–y)", "Isometric".
@@ -65,6 +104,7 @@ struct Drawing {
     [[nodiscard]] bool empty() const { return curves.empty(); }
 };
 
+// The drawing refers to `project`'s curves: use it while the project lives, unchanged.
 [[nodiscard]] Drawing collectDrawing(const model::Project& project, const ExportOptions& options);
 
 // Page size in millimetres for a page option, or nothing for Page::Drawing.

@@ -98,18 +98,25 @@ int insertionUnits(model::Units units)
 }
 
 // What is written for one curve: its layer and entity attributes, its pieces and the factor to
-// the file's units (applied as they are written: a large curve is not copied).
+// the file's units (applied as they are written, a block of pieces at a time).
 struct CurveOut {
     std::string layer;
     DL_Attributes attributes;
-    std::span<const engine::CubicBezier> pieces;
+    const DrawnCurve* curve = nullptr;
     double scale = 1.0;
-    bool closed = false;
-    bool planar = true;
-    [[nodiscard]] engine::CubicBezier piece(std::size_t i) const
+    [[nodiscard]] std::size_t size() const { return curve->pieceCount(); }
+    [[nodiscard]] bool closed() const { return curve->closed; }
+    [[nodiscard]] bool planar() const { return curve->planar; }
+    // visit(piece) for pieces [first, first + count), scaled to the file's units.
+    template <typename Visit>
+    void forEachPiece(std::size_t first, std::size_t count, Visit&& visit) const
     {
-        const engine::CubicBezier& z = pieces[i];
-        return scale == 1.0 ? z : engine::CubicBezier{z.p0 * scale, z.c1 * scale, z.c2 * scale, z.p3 * scale};
+        std::vector<engine::CubicBezier> block;
+        for (std::size_t at = first; at < first + count; at += engine::PieceSource::blockSize) {
+            curve->source.piecesInto(at, std::min(engine::PieceSource::blockSize, first + count - at), block);
+            for (const engine::CubicBezier& z : block)
+                visit(scale == 1.0 ? z : engine::CubicBezier{z.p0 * scale, z.c1 * scale, z.c2 * scale, z.p3 * scale});
+        }
     }
 };
 
@@ -117,18 +124,20 @@ struct CurveOut {
 void writeSpline(DL_Dxf& dxf, BufferWriter& w, const CurveOut& c, std::size_t first, std::size_t count)
 {
     const std::vector<double> knots = bezierKnots(count);
-    DL_SplineData spline(3, int(knots.size()), int(3 * count + 1), 0, c.planar ? 8 : 0);
+    DL_SplineData spline(3, int(knots.size()), int(3 * count + 1), 0, c.planar() ? 8 : 0);
     dxf.writeSpline(w, spline, c.attributes);
     for (double k : knots)
         dxf.writeKnot(w, DL_KnotData(k));
     auto control = [&](const engine::Vec3& p) { dxf.writeControlPoint(w, DL_ControlPointData(p.x(), p.y(), p.z(), 1.0)); };
-    control(c.piece(first).p0);
-    for (std::size_t i = first; i < first + count; ++i) {
-        const engine::CubicBezier z = c.piece(i);
+    bool started = false;
+    c.forEachPiece(first, count, [&](const engine::CubicBezier& z) {
+        if (!started)
+            control(z.p0);
+        started = true;
         control(z.c1);
         control(z.c2);
         control(z.p3);
-    }
+    });
 }
 
 // One SPLINE a piece. They differ only in their handles and control points, so the first is
@@ -136,7 +145,7 @@ void writeSpline(DL_Dxf& dxf, BufferWriter& w, const CurveOut& c, std::size_t fi
 // a fraction of the time, byte for byte as dxflib writes them).
 void writeSplinePerPiece(DL_Dxf& dxf, BufferWriter& w, ChunkedText& out, const CurveOut& c)
 {
-    if (c.pieces.empty())
+    if (c.size() == 0)
         return;
     QByteArray first;
     w.setCapture(&first);
@@ -155,28 +164,30 @@ void writeSplinePerPiece(DL_Dxf& dxf, BufferWriter& w, ChunkedText& out, const C
     }
     const std::string_view headText(head.constData(), std::size_t(head.size())), restText(rest.constData(), std::size_t(rest.size()));
     auto control = [&](const engine::Vec3& p) { dxf.writeControlPoint(w, DL_ControlPointData(p.x(), p.y(), p.z(), 1.0)); };
-    for (std::size_t k = 1; k < c.pieces.size(); ++k) {
+    c.forEachPiece(1, c.size() - 1, [&](const engine::CubicBezier& z) {
         out.append(headText);
         w.handle();
         out.append(restText);
-        const engine::CubicBezier z = c.piece(k);
         control(z.p0);
         control(z.c1);
         control(z.c2);
         control(z.p3);
-    }
+    });
 }
 
 // The curve as a polyline within `tolerance`: LWPOLYLINE in the plane, a 3-D POLYLINE in space.
 void writePolyline(BufferWriter& w, const CurveOut& c, double tolerance)
 {
-    std::vector<engine::Vec3> vertices{c.piece(0).p0};
-    for (std::size_t i = 0; i < c.pieces.size(); ++i)
-        engine::flattenPiece(c.piece(i), tolerance, [&](const engine::Vec3& p) { vertices.push_back(p); });
-    if (c.closed && vertices.size() > 2)
+    std::vector<engine::Vec3> vertices;
+    c.forEachPiece(0, c.size(), [&](const engine::CubicBezier& z) {
+        if (vertices.empty())
+            vertices.push_back(z.p0);
+        engine::flattenPiece(z, tolerance, [&](const engine::Vec3& p) { vertices.push_back(p); });
+    });
+    if (c.closed() && vertices.size() > 2)
         vertices.pop_back();  // the closed flag joins the last vertex to the first
-    const int flags = (c.closed ? 1 : 0) | (c.planar ? 0 : 8);
-    if (c.planar) {
+    const int flags = (c.closed() ? 1 : 0) | (c.planar() ? 0 : 8);
+    if (c.planar()) {
         w.entity("LWPOLYLINE");
         w.dxfString(100, "AcDbEntity");
         w.entityAttributes(c.attributes);
@@ -328,13 +339,10 @@ void writeDxf(const Drawing& drawing, const ExportOptions& options, ChunkedText&
         CurveOut c;
         c.layer = layerName(i, d.name);
         c.attributes = DL_Attributes(c.layer, nearestAci(d.color), int(d.color.rgb() & 0xffffffu), nearestLineweight(d.width * toMm), "BYLAYER");
-        c.closed = d.closed;
-        c.pieces = d.pieces;
+        c.curve = &d;
         c.scale = scale;
-        for (const engine::CubicBezier& z : c.pieces)
-            c.planar = c.planar && z.p0.z() == 0 && z.c1.z() == 0 && z.c2.z() == 0 && z.p3.z() == 0;
         switch (options.dxfCurves) {
-        case ExportOptions::DxfCurves::SplinePerCurve: writeSpline(dxf, w, c, 0, c.pieces.size()); break;
+        case ExportOptions::DxfCurves::SplinePerCurve: writeSpline(dxf, w, c, 0, c.size()); break;
         case ExportOptions::DxfCurves::SplinePerPiece: writeSplinePerPiece(dxf, w, out, c); break;
         case ExportOptions::DxfCurves::Polyline:
             writePolyline(w, c, std::max(options.dxfToleranceMm, 1e-9) / (drawing.units == model::Units::Pixels ? 1.0 : toMm));

@@ -24,9 +24,8 @@ QPainterPath pathOf(const DrawnCurve& c, const Placement& p, double minX, double
 {
     auto at = [&](const engine::Vec3& v) { return onPage(v, minX, maxY, p.origin, p.scale); };
     QPainterPath path;
-    path.moveTo(at(c.pieces.front().p0));
-    for (const engine::CubicBezier& z : c.pieces)
-        path.cubicTo(at(z.c1), at(z.c2), at(z.p3));
+    path.moveTo(at(c.start()));
+    c.forEachPiece([&](const engine::CubicBezier& z) { path.cubicTo(at(z.c1), at(z.c2), at(z.p3)); });
     if (c.closed)
         path.closeSubpath();
     return path;

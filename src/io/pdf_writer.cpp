@@ -185,9 +185,9 @@ struct PageMap {
 
 void curvePath(ContentStreams& s, const DrawnCurve& c, const PageMap& at)
 {
-    s.op({at.x(c.pieces.front().p0), at.y(c.pieces.front().p0)}, "m");
-    for (const engine::CubicBezier& z : c.pieces)
-        s.op({at.x(z.c1), at.y(z.c1), at.x(z.c2), at.y(z.c2), at.x(z.p3), at.y(z.p3)}, "c");
+    const Vec3 start = c.start();
+    s.op({at.x(start), at.y(start)}, "m");
+    c.forEachPiece([&](const engine::CubicBezier& z) { s.op({at.x(z.c1), at.y(z.c1), at.x(z.c2), at.y(z.c2), at.x(z.p3), at.y(z.p3)}, "c"); });
     s.line(c.closed ? "h S\n" : "S\n");
 }
 

@@ -47,15 +47,15 @@ QByteArray elementId(std::size_t index, const QString& name)
 void pathData(ChunkedText& out, const DrawnCurve& c)
 {
     out.append("M ");
-    xy(out, c.pieces.front().p0);
-    for (const engine::CubicBezier& z : c.pieces) {
+    xy(out, c.start());
+    c.forEachPiece([&](const engine::CubicBezier& z) {
         out.append(" C ");
         xy(out, z.c1);
         out.append(' ');
         xy(out, z.c2);
         out.append(' ');
         xy(out, z.p3);
-    }
+    });
     if (c.closed)
         out.append(" Z");
 }

@@ -73,7 +73,7 @@ void checkOutputs(const model::Project& project)
     if (!std::isfinite(drawing.minX) || !std::isfinite(drawing.minY) || !std::isfinite(drawing.maxX) || !std::isfinite(drawing.maxY))
         fail("the drawing's bounds are not finite");
     for (const io::DrawnCurve& c : drawing.curves) {
-        for (const engine::CubicBezier& b : c.pieces)
+        for (const engine::CubicBezier& b : c.pieces())
             if (!finite(b.p0) || !finite(b.c1) || !finite(b.c2) || !finite(b.p3))
                 fail("an exported piece is not finite in", c.name);
         if (!std::isfinite(c.width))

@@ -99,7 +99,7 @@ private slots:
             QCOMPARE(back.curves.size(), drawing.curves.size());
             double extent = 0;
             for (const io::DrawnCurve& d : drawing.curves)
-                for (const engine::CubicBezier& z : d.pieces)
+                for (const engine::CubicBezier& z : d.pieces())
                     extent = std::max({extent, z.p0.norm(), z.c1.norm(), z.c2.norm(), z.p3.norm()});
             for (std::size_t i = 0; i < drawing.curves.size(); ++i) {
                 const model::CurveData& c = back.curves[i];
@@ -108,13 +108,14 @@ private slots:
                 QCOMPARE(c.spec.kind, engine::CurveKind::Bezier);
                 QCOMPARE(c.spec.closed, d.closed);
                 const std::vector<engine::CubicBezier> got = pieces(c);
-                QCOMPARE(got.size(), d.pieces.size());
+                const std::vector<engine::CubicBezier> sent = d.pieces();
+                QCOMPARE(got.size(), sent.size());
                 double worst = 0;
                 for (std::size_t k = 0; k < got.size(); ++k)
-                    worst = std::max({worst, (got[k].p0 - d.pieces[k].p0).norm(), (got[k].c1 - d.pieces[k].c1).norm(),
-                                      (got[k].c2 - d.pieces[k].c2).norm(), (got[k].p3 - d.pieces[k].p3).norm()});
+                    worst = std::max({worst, (got[k].p0 - sent[k].p0).norm(), (got[k].c1 - sent[k].c1).norm(),
+                                      (got[k].c2 - sent[k].c2).norm(), (got[k].p3 - sent[k].p3).norm()});
                 QVERIFY2(worst <= 1e-9 * extent, qPrintable(file + QStringLiteral(": %1 off by %2").arg(c.name).arg(worst)));
-                QCOMPARE(c.spec.dimension, std::any_of(d.pieces.begin(), d.pieces.end(), [](const engine::CubicBezier& z) {
+                QCOMPARE(c.spec.dimension, std::any_of(sent.begin(), sent.end(), [](const engine::CubicBezier& z) {
                              return z.p0.z() != 0 || z.c1.z() != 0 || z.c2.z() != 0 || z.p3.z() != 0;
                          }) ? 3 : 2);
             }

@@ -70,8 +70,8 @@ double maxDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b)
 // The anchors and controls of a drawn curve in the spec's layout.
 std::vector<Vec3> layout(const io::DrawnCurve& c)
 {
-    std::vector<Vec3> points{c.pieces.front().p0};
-    for (const engine::CubicBezier& z : c.pieces)
+    std::vector<Vec3> points{c.start()};
+    for (const engine::CubicBezier& z : c.pieces())
         points.insert(points.end(), {z.c1, z.c2, z.p3});
     if (c.closed)
         points.pop_back();
