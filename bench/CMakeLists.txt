@@ -20,7 +20,7 @@ add_executable(curvedesigner_bench
     bench_files.cpp
     bench_memory.cpp
     bench_projects.cpp)
-target_link_libraries(curvedesigner_bench PRIVATE curves::engine curves::view curves::io benchmark::benchmark curves_warnings)
+target_link_libraries(curvedesigner_bench PRIVATE curves::engine curves::view curves::io curves::startup benchmark::benchmark curves_warnings)
 if(GSL_FOUND)
     target_link_libraries(curvedesigner_bench PRIVATE GSL::gsl)
     target_compile_definitions(curvedesigner_bench PRIVATE CURVES_HAVE_GSL=1)

@@ -1,5 +1,12 @@
 # The application: the command line (curves_cli), the window and its panels (curves_app), and a
 # thin executable. The libraries let tests run the command line in-process and drive the window.
+# Started before anything else by the executable and the benchmarks: plain C++, no Qt.
+add_library(curves_startup STATIC huge_page_heap.cpp)
+add_library(curves::startup ALIAS curves_startup)
+target_include_directories(curves_startup PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(curves_startup PRIVATE curves_warnings)
+set_target_properties(curves_startup PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+
 add_library(curves_cli STATIC cli.cpp)
 add_library(curves::cli ALIAS curves_cli)
 target_include_directories(curves_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
@@ -42,6 +49,6 @@ target_compile_definitions(curves_app PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_T
     CURVES_EXAMPLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}/resources/examples")
 
 qt_add_executable(curvedesigner main.cpp)
-target_link_libraries(curvedesigner PRIVATE curves::cli curves::app curves_warnings)
+target_link_libraries(curvedesigner PRIVATE curves::startup curves::cli curves::app curves_warnings)
 target_compile_definitions(curvedesigner PRIVATE CURVES_VERSION="${PROJECT_VERSION}")
 install(TARGETS curvedesigner RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,6 +1,7 @@
 // curvedesigner: the designer window, or a headless command (--sample, --export, --help, --version).
 
 #include "app/cli.h"
+#include "app/huge_page_heap.h"
 #include "app/main_window.h"
 
 #include <QApplication>
@@ -26,6 +27,7 @@ void quietMessages(QtMsgType type, const QMessageLogContext&, const QString& mes
 
 int main(int argc, char* argv[])
 {
+    curves::app::startWithHugePageHeap(argv);  // may start the program again, once
     // A write past the file-size limit (ulimit -f) would kill the process with SIGXFSZ, losing
     // the unsaved drawing; ignored, the write fails and is reported like a full disk.
     std::signal(SIGXFSZ, SIG_IGN);

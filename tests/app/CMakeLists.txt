@@ -23,3 +23,11 @@ curves_add_test(tst_four_views SOURCES tst_four_views.cpp LIBS curves::app)
 curves_add_test(tst_judging SOURCES tst_judging.cpp LIBS curves::app)
 curves_add_test(tst_shapes SOURCES tst_shapes.cpp LIBS curves::app)
 curves_add_test(tst_import SOURCES tst_import.cpp LIBS curves::app)
+
+# The heap's huge pages: a probe that starts as the program does.
+add_executable(huge_page_probe huge_page_probe.cpp)
+target_link_libraries(huge_page_probe PRIVATE curves::startup curves_warnings)
+set_target_properties(huge_page_probe PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+curves_add_test(tst_huge_page_heap SOURCES tst_huge_page_heap.cpp LIBS curves::startup Qt6::Core)
+target_compile_definitions(tst_huge_page_heap PRIVATE HUGE_PAGE_PROBE="$<TARGET_FILE:huge_page_probe>")
+add_dependencies(tst_huge_page_heap huge_page_probe)
