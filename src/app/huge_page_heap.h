@@ -6,8 +6,9 @@
 // asks for them when its tunable glibc.malloc.hugetlb is 1, which it reads only as the process
 // starts. So the program starts itself once more with the tunable set, unless the user set glibc
 // tunables of their own; the re-started program removes the variables again, so that what it
-// starts (a browser for help, a save worker) starts as usual. Plain C++ and POSIX, no Qt: it
-// runs before anything else.
+// starts (a browser for help, a save worker) starts as usual. Any GLIBC_TUNABLES turns it off
+// (under valgrind, whose child the restarted program would not be). Plain C++ and POSIX, no Qt:
+// it runs before anything else.
 
 #include <string_view>
 
