@@ -18,6 +18,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <thread>
 
 #include <fcntl.h>
@@ -71,11 +72,13 @@ private slots:
 
     void quickWorkShowsNoDialog()
     {
-        bool sawDialog = false;
-        test::whenModal(isProgress, [&sawDialog](QWidget*) { sawDialog = true; }, 20);
+        // shared: on a slow machine (a sanitizer build) the watcher outlives this function and
+        // sees a later test's dialog
+        const auto sawDialog = std::make_shared<bool>(false);
+        test::whenModal(isProgress, [sawDialog](QWidget*) { *sawDialog = true; }, 20);
         QCOMPARE(app::runWithProgress<int>(nullptr, QStringLiteral("quick"), [] { return 7; }), std::optional<int>(7));
         QTest::qWait(100);
-        QVERIFY(!sawDialog);
+        QVERIFY(!*sawDialog);
     }
 
     void cancelReturnsAtOnceAndDropsTheResult()
