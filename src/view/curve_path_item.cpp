@@ -89,7 +89,8 @@ void CurvePathItem::refresh()
     const engine::PiecewiseCurve* c = curve();
     const std::size_t segments = c ? std::size_t(c->segmentCount()) : 0;
     m_solved = c != nullptr;
-    m_chunks.assign((segments + segmentsPerChunk - 1) / segmentsPerChunk, {});
+    m_segmentsPerChunk = segments >= cachedSegments ? denseSegmentsPerChunk : fewSegmentsPerChunk;
+    m_chunks.assign((segments + std::size_t(m_segmentsPerChunk) - 1) / std::size_t(m_segmentsPerChunk), {});
     // a dense curve is painted once into a pixmap of what the view shows, and repainted there
     // only where it changes: a repaint of the window is then a copy (48 ms to 1 ms at 1e6 points)
     setCacheMode(segments >= cachedSegments ? DeviceCoordinateCache : NoCache);
@@ -105,8 +106,9 @@ void CurvePathItem::refreshSegments(int firstSegment, int count)
 {
     const engine::PiecewiseCurve* c = curve();
     const int segments = c ? c->segmentCount() : 0;
-    const std::size_t chunks = std::size_t((segments + segmentsPerChunk - 1) / segmentsPerChunk);
-    if (!c || !m_solved || chunks != m_chunks.size() || count >= segments || count <= 0) {
+    const std::size_t chunks = std::size_t((segments + m_segmentsPerChunk - 1) / m_segmentsPerChunk);
+    const int wanted = segments >= cachedSegments ? denseSegmentsPerChunk : fewSegmentsPerChunk;
+    if (!c || !m_solved || chunks != m_chunks.size() || wanted != m_segmentsPerChunk || count >= segments || count <= 0) {
         refresh();
         return;
     }
@@ -117,7 +119,7 @@ void CurvePathItem::refreshSegments(int firstSegment, int count)
         const int s = firstSegment + k;
         if (s >= segments && !c->closed())
             break;
-        touched.insert(std::size_t((s % segments) / segmentsPerChunk));
+        touched.insert(std::size_t((s % segments) / m_segmentsPerChunk));
     }
     QRectF dirty;
     for (std::size_t k : touched) {
@@ -164,8 +166,8 @@ void CurvePathItem::buildChunk(std::size_t chunk)
 {
     ++m_chunkBuilds;
     const engine::PiecewiseCurve& c = *curve();
-    const int first = int(chunk) * segmentsPerChunk;
-    const int last = std::min(c.segmentCount(), first + segmentsPerChunk);
+    const int first = int(chunk) * m_segmentsPerChunk;
+    const int last = std::min(c.segmentCount(), first + m_segmentsPerChunk);
     Chunk& k = m_chunks[chunk];
     k = {};
     k.segments = last - first;
@@ -301,7 +303,7 @@ void CurvePathItem::setPixelSize(double sceneUnitsPerPixel)
     m_pixel = sceneUnitsPerPixel;  // each chunk's detail follows when it is next painted
     if (m_showComb) {
         for (std::size_t k = 0; k < m_chunks.size(); ++k)
-            sampleCombOf(m_chunks[k], int(k) * segmentsPerChunk);  // needles a few pixels apart at every zoom
+            sampleCombOf(m_chunks[k], int(k) * m_segmentsPerChunk);  // needles a few pixels apart at every zoom
         updateCombMax();
     }
     changed({}, false);
@@ -323,7 +325,7 @@ void CurvePathItem::setShowComb(bool show)
     m_showComb = show;
     for (std::size_t k = 0; k < m_chunks.size(); ++k) {
         if (show) {
-            sampleCombOf(m_chunks[k], int(k) * segmentsPerChunk);
+            sampleCombOf(m_chunks[k], int(k) * m_segmentsPerChunk);
         } else {
             m_chunks[k].comb = {};
             m_chunks[k].combPath = QPainterPath();
@@ -429,7 +431,7 @@ void CurvePathItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* opt
             Chunk& c = m_chunks[k];
             if (!exposed.intersects(inflated(c.bounds, reach)))
                 continue;
-            prepareToDraw(c, int(k) * segmentsPerChunk);
+            prepareToDraw(c, int(k) * m_segmentsPerChunk);
             c.detail.isEmpty() ? painter->drawPath(c.path) : painter->drawPolyline(c.detail);
         }
     }
@@ -437,7 +439,7 @@ void CurvePathItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* opt
         Chunk& c = m_chunks[k];
         if (!exposed.intersects(inflated(c.bounds, reach)))
             continue;
-        prepareToDraw(c, int(k) * segmentsPerChunk);
+        prepareToDraw(c, int(k) * m_segmentsPerChunk);
         if (c.detail.isEmpty()) {
             painter->setPen(pen);
             painter->drawPath(c.path);

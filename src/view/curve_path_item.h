@@ -53,8 +53,13 @@ public:
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
     [[nodiscard]] bool drawnByLayer() const { return flags() & ItemHasNoContents; }
 
-    static constexpr int segmentsPerChunk = 64;  // small: a local edit repaints little
+    // Segments a chunk holds: few, so that a local edit repaints little (a chunk is repainted
+    // whole), but more on a curve dense enough for its pixmap cache, whose chunks are small on
+    // screen and many (their count is memory and a loop per paint).
+    static constexpr int fewSegmentsPerChunk = 16;
+    static constexpr int denseSegmentsPerChunk = 64;
     static constexpr int cachedSegments = 4096;  // from this many on, painted through a device pixmap cache
+    [[nodiscard]] int segmentsPerChunk() const noexcept { return m_segmentsPerChunk; }
     static constexpr int pointsPerChunk = 64;
 
 private:
@@ -101,6 +106,7 @@ private:
     bool m_current = false;
     bool m_highlighted = false;
     double m_pixel = 1.0;
+    int m_segmentsPerChunk = fewSegmentsPerChunk;
     double m_combScale = 1.0;
     double m_combMax = 0.0;
     long long m_chunkBuilds = 0;

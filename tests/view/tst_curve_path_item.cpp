@@ -46,7 +46,7 @@ private slots:
         QSignalSpy geometry(&canvas->doc, &model::Document::geometryChanged);
         QVERIFY(canvas->editor.setTension(id, 0.25));
         QCOMPARE(geometry.count(), 1);
-        const int chunks = (canvas->doc.solved(id)->segmentCount() + view::CurvePathItem::segmentsPerChunk - 1) / view::CurvePathItem::segmentsPerChunk;
+        const int chunks = (canvas->doc.solved(id)->segmentCount() + item->segmentsPerChunk() - 1) / item->segmentsPerChunk();
         QCOMPARE(item->chunkBuilds() - before, chunks);
     }
 
@@ -54,7 +54,7 @@ private slots:
     {
         canvas->scene->setShowControlPolygon(true);
         canvas->scene->setShowComb(true);
-        const model::CurveId id = canvas->doc.curveAt(0).id;  // 300 points: five chunks
+        const model::CurveId id = canvas->doc.curveAt(0).id;  // 300 points: nineteen chunks
         view::CurvePathItem* item = canvas->itemOf(id);
         auto drag = canvas->editor.beginPointDrag(id, {150});
         const long long before = item->chunkBuilds();
