@@ -7,8 +7,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 #include <sstream>
+#include <string>
+#include <string_view>
 
 namespace curves::io::dxf {
 
@@ -402,10 +405,63 @@ std::string describe(const EntityInfo& info)
     return s.str();
 }
 
+namespace {
+
+std::string_view trimmed(std::string_view v)
+{
+    while (!v.empty() && (v.front() == ' ' || v.front() == '\t'))
+        v.remove_prefix(1);
+    while (!v.empty() && (v.back() == ' ' || v.back() == '\t' || v.back() == '\r'))
+        v.remove_suffix(1);
+    return v;
+}
+
+// dxflib allocates the arrays some groups declare before any item arrives (a SPLINE's knots,
+// control and fit points, 72 to 74; an LWPOLYLINE's vertices, 90; a LEADER's, 76): a file of a
+// few bytes could ask for gigabytes (found by fuzz_dxf_reader). No file holds more items than
+// it has lines, so a larger count is lowered to that, in place (right-aligned in its line).
+void boundDeclaredCounts(std::string& text)
+{
+    const long long most = static_cast<long long>(text.size() / 4 + 1);
+    std::string entity;
+    std::size_t at = 0;
+    while (at < text.size()) {
+        const std::size_t codeEnd = text.find('\n', at);
+        if (codeEnd == std::string::npos)
+            return;
+        const std::size_t valueBegin = codeEnd + 1;
+        const std::size_t valueEnd = std::min(text.find('\n', valueBegin), text.size());
+        const std::string_view code = trimmed(std::string_view(text).substr(at, codeEnd - at));
+        std::string_view value = std::string_view(text).substr(valueBegin, valueEnd - valueBegin);
+        at = valueEnd + 1;
+        if (code == "0") {
+            entity = trimmed(value);
+            continue;
+        }
+        const bool declares = (entity == "SPLINE" && (code == "72" || code == "73" || code == "74")) ||
+                              (entity == "LWPOLYLINE" && code == "90") || (entity == "LEADER" && code == "76");
+        if (!declares)
+            continue;
+        if (!value.empty() && value.back() == '\r')
+            value.remove_suffix(1);
+        const std::string digits(trimmed(value));
+        if (std::strtoll(digits.c_str(), nullptr, 10) <= most)
+            continue;
+        const std::string bound = std::to_string(most);  // no longer than the larger number it replaces
+        if (bound.size() > value.size())
+            continue;
+        text.replace(valueBegin, value.size(), std::string(value.size() - bound.size(), ' ') + bound);
+    }
+}
+
+}  // namespace
+
 Collected collect(const QByteArray& data, qint64 entityLimit)
 {
     Collector collector(entityLimit);
-    std::istringstream stream(data.toStdString());
+    std::string text = data.toStdString();
+    boundDeclaredCounts(text);
+    std::istringstream stream(std::move(text));
     DL_Dxf dxf;
     dxf.in(stream, &collector);
     return collector.take();

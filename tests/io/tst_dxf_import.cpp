@@ -276,6 +276,27 @@ private slots:
         QVERIFY(std::get<io::Error>(missing).text().startsWith(QStringLiteral("no-such-file.dxf: cannot open")));
     }
 
+    void countsBeyondTheFileAreLowered()
+    {
+        // dxflib allocates what a SPLINE or LWPOLYLINE declares before reading its items (found by
+        // fuzz_dxf_reader: a count of 933 million knots asked for 7.4 GB); a count beyond what the
+        // file could hold is lowered to that: the spline that lied is left out with a note, the
+        // polyline (whose vertices dxflib counts as they come) reads whole
+        io::DxfReadOptions options;
+        const QByteArray dxf = entities(
+            "0\nSPLINE\n5\n2F\n8\nParts\n70\n8\n71\n3\n72\n  2000000000\n73\n700000000\r\n"
+            "40\n0\n40\n0\n40\n0\n40\n0\n40\n1\n40\n1\n40\n1\n40\n1\n"
+            "10\n0\n20\n0\n30\n0\n10\n1\n20\n1\n30\n0\n10\n2\n20\n0\n30\n0\n10\n3\n20\n1\n30\n0\n"
+            "0\nLWPOLYLINE\n5\n30\n8\nParts\n90\n530000000\n70\n0\n10\n0\n20\n5\n10\n4\n20\n5\n10\n4\n20\n9\n");
+        auto r = io::readDxf(dxf, QStringLiteral("counts.dxf"), options);
+        QVERIFY(std::holds_alternative<io::ImportedDrawing>(r));
+        const io::ImportedDrawing& d = std::get<io::ImportedDrawing>(r);
+        QCOMPARE(d.curves.size(), std::size_t(1));
+        QCOMPARE(d.curves[0].spec.points.front(), Vec3(0, 5, 0));
+        QCOMPARE(d.curves[0].spec.points.back(), Vec3(4, 9, 0));
+        QVERIFY(noteContaining(d, QStringLiteral("SPLINE (handle 2F) on layer Parts:")));
+    }
+
     void corpusOfBadFiles();
 
     void aciPalette()
