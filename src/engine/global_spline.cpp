@@ -220,6 +220,14 @@ double functionKnot(const Vec3& a, const Vec3& b)
     return b.x() - a.x();
 }
 
+// A graph's x is linear in t: its segment's x controls sit exactly at the thirds of the interval.
+void placeXAtThirds(CubicBezier& z, const Vec3& from, const Vec3& to)
+{
+    const double h = to.x() - from.x();
+    z.c1.x() = from.x() + h / 3.0;
+    z.c2.x() = to.x() - h / 3.0;
+}
+
 }  // namespace
 
 std::vector<CubicBezier> naturalSplineSegments(const CurveSpec& spec, std::vector<CubicBezier> storage, std::vector<Vec3>* tangents)
@@ -234,11 +242,8 @@ std::vector<CubicBezier> functionSplineSegments(const CurveSpec& spec, std::vect
     if (!solveInto(spec, clampedSlopes(spec), storage, functionKnot, tangents))
         storage.clear();
     const std::vector<Vec3>& p = spec.points;
-    for (std::size_t i = 0; i < storage.size(); ++i) {  // x is linear in t: controls at the thirds
-        const double h = p[i + 1].x() - p[i].x();
-        storage[i].c1.x() = p[i].x() + h / 3.0;
-        storage[i].c2.x() = p[i + 1].x() - h / 3.0;
-    }
+    for (std::size_t i = 0; i < storage.size(); ++i)
+        placeXAtThirds(storage[i], p[i], p[i + 1]);
     return storage;
 }
 
@@ -255,9 +260,7 @@ CubicBezier globalSplineSegment(const CurveSpec& spec, std::span<const Vec3> tan
     const std::size_t next = i + 1 < p.size() ? i + 1 : 0;
     if (spec.kind == CurveKind::Function) {
         CubicBezier z = hermiteSegment(p, i, next, tangents[i], tangents[next], functionKnot(p[i], p[next]));
-        const double h = p[i + 1].x() - p[i].x();  // x is linear in t, as functionSplineSegments makes it
-        z.c1.x() = p[i].x() + h / 3.0;
-        z.c2.x() = p[i + 1].x() - h / 3.0;
+        placeXAtThirds(z, p[i], p[next]);
         return z;
     }
     return hermiteSegment(p, i, next, tangents[i], tangents[next], knotInterval(p[i], p[next], spec.parameterization));
