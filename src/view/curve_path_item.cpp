@@ -416,8 +416,11 @@ void CurvePathItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* opt
     }
     pen.setCapStyle(Qt::RoundCap);
     pen.setJoinStyle(Qt::RoundJoin);
-    // where segments are smaller than pixels the curve is drawn one pixel wide: Qt's fastest stroke
-    QPen detailPen(data->style.color, pen.isCosmetic() ? 1.0 : pen.widthF());
+    // where segments are smaller than pixels a stroke of up to two pixels is drawn one pixel
+    // wide, Qt's fastest; a wider one keeps its width, or the curve would change width from one
+    // chunk to the next
+    const double detailWidth = pen.isCosmetic() && pen.widthF() <= 2.0 ? 1.0 : pen.widthF();
+    QPen detailPen(data->style.color, detailWidth);
     detailPen.setCosmetic(pen.isCosmetic());
     detailPen.setJoinStyle(Qt::BevelJoin);
     detailPen.setCapStyle(Qt::FlatCap);

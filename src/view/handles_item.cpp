@@ -69,6 +69,37 @@ QRectF HandlesItem::markerRect(const QPointF& at) const
     return {at.x() - r, at.y() - r, 2 * r, 2 * r};
 }
 
+bool HandlesItem::isCrowded(int index) const
+{
+    const model::CurveData* c = data();
+    return c && crowdedAt(*c, index);
+}
+
+bool HandlesItem::crowdedAt(const model::CurveData& c, int index) const
+{
+    const int n = int(m_points.size());
+    if (n < 2 || std::size_t(n) != c.spec.points.size() || index < 0 || index >= n)
+        return false;
+    const bool bezier = c.spec.kind == CurveKind::Bezier;
+    const int at = bezier ? engine::anchorOf(c.spec, index) : index;  // a control goes with its anchor
+    const int step = bezier ? 3 : 1;
+    const double reach = crowdedPixels * m_pixel;
+    bool neighboured = false;
+    for (int j : {at - step, at + step}) {
+        if (c.spec.closed)
+            j = ((j % n) + n) % n;
+        else if (j < 0 || j >= n)
+            continue;
+        if (j == at)
+            continue;
+        neighboured = true;
+        const QPointF d = m_points[std::size_t(j)] - m_points[std::size_t(at)];
+        if (d.x() * d.x() + d.y() * d.y() >= reach * reach)
+            return false;  // room on one side at least: a marker that can be told apart
+    }
+    return neighboured && !m_selection.isSelected(index);
+}
+
 void HandlesItem::cache(std::size_t first, std::size_t last)
 {
     const model::CurveData* c = data();
@@ -110,9 +141,11 @@ void HandlesItem::refreshPoints(int first, int last)
     const model::CurveData* c = data();
     const int n = c ? int(c->spec.points.size()) : 0;
     // the handle lines reach the neighbours (Bézier controls to their anchors), round the ends of
-    // a closed curve
+    // a closed curve; whether a marker is crowded depends on its neighbouring anchors, and a
+    // Bézier anchor's controls go with it
     const bool closed = c && c->spec.closed;
-    int lo = first - 2, hi = last + 2;
+    const int reach = c && c->spec.kind == CurveKind::Bezier ? 5 : 2;
+    int lo = first - reach, hi = last + reach;
     if (!closed) {
         lo = std::max(0, lo);
         hi = std::min(n - 1, hi);
@@ -161,10 +194,12 @@ std::optional<HandleRef> HandlesItem::handleAt(const QPointF& scenePos) const
     };
     const auto& points = c->spec.points;
     for (std::size_t i = 0; i < points.size(); ++i)
-        consider(m_view->toScene(points[i]), {HandleRef::Kind::Point, int(i)});
+        if (!crowdedAt(*c, int(i)))  // what is not drawn is not grabbed
+            consider(m_view->toScene(points[i]), {HandleRef::Kind::Point, int(i)});
     if (c->spec.kind == CurveKind::Hermite)
         for (std::size_t i = 0; i < c->spec.tangents.size() && i < points.size(); ++i)
-            consider(tangentKnob(points[i], c->spec.tangents[i], *m_view), {HandleRef::Kind::Tangent, int(i)});
+            if (!crowdedAt(*c, int(i)))
+                consider(tangentKnob(points[i], c->spec.tangents[i], *m_view), {HandleRef::Kind::Tangent, int(i)});
     return found;
 }
 
@@ -203,7 +238,7 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
         return;  // too dense to see or grab: they appear as the zoom makes them usable
     std::vector<int> visible;
     for (std::size_t i = 0; i < points.size(); ++i)
-        if (exposed.contains(at(i)))
+        if (exposed.contains(at(i)) && !crowdedAt(*c, int(i)))
             visible.push_back(int(i));
     painter->setRenderHint(QPainter::Antialiasing);
     // every pen here is cosmetic (its width in pixels): handles have a screen size, and cosmetic
@@ -224,13 +259,14 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
     };
     if (spec.kind == CurveKind::Bezier) {
         for (std::size_t i = 0; i < points.size(); ++i)
-            if (i % 3 != 0) {
+            if (i % 3 != 0 && !crowdedAt(*c, int(i))) {
                 const auto anchor = std::size_t(engine::anchorOf(spec, int(i)));
                 drawIfExposed(at(i), at(anchor));
             }
     } else if (spec.kind == CurveKind::Hermite) {
         for (std::size_t i = 0; i < points.size() && i < spec.tangents.size(); ++i)
-            drawIfExposed(m_view->toScene(points[i]), tangentKnob(points[i], spec.tangents[i], *m_view));
+            if (!crowdedAt(*c, int(i)))
+                drawIfExposed(m_view->toScene(points[i]), tangentKnob(points[i], spec.tangents[i], *m_view));
     }
     const double r = markerPixels * pixel;
     const bool editable = !c->locked;

@@ -3,7 +3,9 @@
 // zoom), the two control handles of each Bézier anchor and the tangent handles of Hermite points,
 // drawn as lines from their point. One item paints and hit-tests them all, so a curve of 100,000
 // points costs no 100,000 items; only markers inside the exposed rectangle are drawn, and none
-// while more than denseThreshold would crowd the view (zooming in brings them back).
+// while more than denseThreshold would crowd the view (zooming in brings them back). Within a run
+// of points nearer each other than crowdedPixels on screen the markers are neither drawn nor
+// grabbed (a black band, not handles), unless selected; a rubber band still selects them.
 
 #include "model/document.h"
 #include "model/selection.h"
@@ -48,12 +50,19 @@ public:
     static constexpr double markerPixels = 4.5;  // half the side of a point marker
     static constexpr double hitPixels = 7.0;
     static constexpr int denseThreshold = 4000;  // more visible handles than this are not drawn
+    static constexpr double crowdedPixels = hitPixels;  // nearer neighbours than this: too dense to use
+
+    // Whether point `index`'s marker is hidden at the present pixel size: every neighbour of its
+    // role (the neighbouring anchors, for a Bézier anchor or its controls) lies within
+    // crowdedPixels of it, and it is not selected.
+    [[nodiscard]] bool isCrowded(int index) const;
 
 private:
     [[nodiscard]] const model::CurveData* data() const;
     // Where each handle was last drawn (scene), so a move repaints where it was and where it is.
     void cache(std::size_t first, std::size_t last);
     [[nodiscard]] QRectF markerRect(const QPointF& at) const;
+    [[nodiscard]] bool crowdedAt(const model::CurveData& c, int index) const;
     std::vector<QPointF> m_points, m_knobs;  // the points and Hermite tangent knobs in the scene (no knobs for other kinds)
 
     const model::Document& m_document;

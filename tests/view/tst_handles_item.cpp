@@ -87,6 +87,47 @@ private slots:
         QVERIFY(inkedPixels(painted(item, QRectF(0, -100, 100, 100))) > 50);  // few points: markers drawn
     }
 
+    // Within a run of points nearer each other than a marker can be told apart, the markers are
+    // neither drawn nor grabbed, unless selected; a point with room on one side keeps its marker,
+    // and so does a Bézier anchor whose handle lies on it (its neighbours are anchors).
+    void crowdedMarkersAreNeitherDrawnNorGrabbed()
+    {
+        std::vector<Vec3> points;
+        for (int i = 0; i < 40; ++i)  // 0.5 units apart: 2 pixels at 4 pixels a unit
+            points.push_back(Vec3(10 + 0.5 * i, 50, 0));
+        points.push_back(Vec3(60, 50, 0));  // 40 pixels beyond the run's end
+        model::Project p;
+        p.curves.push_back(curves::test::makeCurve(CurveKind::CatmullRom, points));
+        doc.reset(p);
+        view::HandlesItem item(doc, selection);
+        item.setCurve(doc.curveAt(0).id);
+        const QRectF run(12, -52, 12, 4);  // the middle of the run, clear of both ends' markers
+        QCOMPARE(inkedPixels(painted(item, run)), 0);
+        QVERIFY(item.isCrowded(20));
+        QVERIFY(!item.handleAt(view::topView.toScene(points[20])));
+        QVERIFY(!item.isCrowded(39) && !item.isCrowded(40));  // the run's last point and the lone one
+        const auto last = item.handleAt(view::topView.toScene(points[40]));
+        QVERIFY(last && last->index == 40);
+        QCOMPARE(item.pointsIn(QRectF(view::topView.toScene(Vec3(14.9, 51, 0)), view::topView.toScene(Vec3(15.1, 49, 0))).normalized()), (std::vector<int>{10}));
+        selection.setCurrentCurve(doc.curveAt(0).id);
+        selection.selectPoints({20});
+        QVERIFY(!item.isCrowded(20));
+        QVERIFY(inkedPixels(painted(item, run)) > 20);  // the selected one is drawn
+        const auto picked = item.handleAt(view::topView.toScene(points[20]));
+        QVERIFY(picked && picked->index == 20);
+        selection.clearPoints();
+        item.setPixelSize(0.01);  // zoomed in: 50 pixels apart
+        QVERIFY(!item.isCrowded(20));
+
+        // a Bézier anchor whose out handle lies on it: the handle is 0 pixels away, the anchors 40
+        model::Project b;
+        b.curves.push_back(curves::test::makeCurve(CurveKind::Bezier, {Vec3(10, 10, 0), Vec3(10, 10, 0), Vec3(15, 20, 0), Vec3(20, 10, 0)}));
+        doc.reset(b);
+        item.setCurve(doc.curveAt(0).id);
+        item.setPixelSize(0.25);
+        QVERIFY(!item.isCrowded(0) && !item.isCrowded(1) && !item.isCrowded(3));
+    }
+
     // A repaint of an area that a handle's line crosses, neither end inside it (under a rubber
     // band or the Transform frame), draws the line there: no gap is left in it.
     void aLineCrossingTheRepaintedAreaIsDrawn()
