@@ -105,6 +105,16 @@ void Document::reset(Project project)
     emit modelReset();
 }
 
+void Document::beginLiveEdit(CurveId id)
+{
+    emit liveEditBegan(id);
+}
+
+void Document::endLiveEdit(CurveId id)
+{
+    emit liveEditEnded(id);
+}
+
 void Document::prepareEdits(CurveId id)
 {
     const int row = rowOf(id);

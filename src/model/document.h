@@ -71,6 +71,11 @@ public:
     // local (a natural or function spline's tangents: engine/global_window.h). Nothing a view
     // sees changes, so nothing is announced.
     void prepareEdits(CurveId id);
+    // A live edit (a drag, model/point_drag.h) of curve `id` begins or ends: until it ends only
+    // that curve is expected to change, which a view may use to keep a picture of the others.
+    // Nothing in the document changes; liveEditBegan/liveEditEnded say so.
+    void beginLiveEdit(CurveId id);
+    void endLiveEdit(CurveId id);
 
     // --- raw mutators, for commands only -------------------------------------------------------
     void insertCurve(CurveData curve, int row);
@@ -114,6 +119,8 @@ signals:
     // became unsolvable or solvable again (then first = 0 and count covers every segment).
     void geometryChanged(curves::model::CurveId id, int firstSegment, int segmentCount);
     void documentPropertiesChanged();  // units or title
+    void liveEditBegan(curves::model::CurveId id);
+    void liveEditEnded(curves::model::CurveId id);
 
 private:
     [[nodiscard]] int requireRow(CurveId id) const;  // asserts; -1 in release builds if missing

@@ -10,6 +10,7 @@ PointDrag::PointDrag(Document& document, std::unique_ptr<MovePointsCommand> comm
     : m_document(document), m_command(std::move(command)), m_followers(std::move(followers)),
       m_userCount(m_command->indices().size() - std::min(m_followers.size(), m_command->indices().size()))
 {
+    m_document.beginLiveEdit(m_command->curve());
 }
 
 PointDrag::~PointDrag()
@@ -57,13 +58,16 @@ bool PointDrag::commit()
     if (!m_command)
         return false;
     std::unique_ptr<MovePointsCommand> command = std::move(m_command);
+    const CurveId id = command->curve();
     if (command->isObsolete()) {  // back home: nothing happened, and no entry says otherwise
         if (m_moved)
             command->undo();
+        m_document.endLiveEdit(id);
         return false;
     }
     command->skipNextRedo();  // the document already shows the result
     m_document.undoStack().push(command.release());
+    m_document.endLiveEdit(id);
     return true;
 }
 
@@ -74,6 +78,7 @@ void PointDrag::cancel()
     std::unique_ptr<MovePointsCommand> command = std::move(m_command);
     if (m_moved && m_document.curve(command->curve()))
         command->undo();
+    m_document.endLiveEdit(command->curve());
 }
 
 }  // namespace curves::model

@@ -9,6 +9,7 @@ add_library(curves_view STATIC
     curve_scene_transform.cpp
     coordinate_input.cpp
     curve_view.cpp
+    drag_backdrop.cpp
     handle_style.cpp
     handles_item.cpp
     joint_marks_item.cpp

@@ -1,11 +1,13 @@
 #include "view/curve_groups.h"
 
+#include "view/drag_backdrop.h"
 #include "view/scene_coordinates.h"
 
 #include <QGraphicsScene>
 #include <QStyleOptionGraphicsItem>
 
 #include <algorithm>
+#include <limits>
 
 namespace curves::view {
 
@@ -19,6 +21,9 @@ constexpr int largestRows = 1024;  // a group that grows past this by insertions
 CurveLayer::CurveLayer()
 {
     setFlag(ItemUsesExtendedStyleOption);  // the exposed rectangle, not the whole layer
+    // its bounds hold its children's (hold, fitChildren): Qt then keeps the children out of the
+    // scene's index and looks among them only where a lookup meets the layer
+    setFlag(ItemContainsChildrenInShape);
 }
 
 int CurveLayer::type() const
@@ -28,10 +33,24 @@ int CurveLayer::type() const
 
 void CurveLayer::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget)
 {
+    if (DragBackdrop::inUse(widget))
+        return;  // the view paints this frame from its tiles, the dragged curve among them
+    constexpr double infinity = std::numeric_limits<double>::infinity();
+    paintChildren(painter, option, widget, -infinity, infinity);
+}
+
+void CurveLayer::paintChildren(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget, double zAbove, double zBelow)
+{
     const QRectF exposed = option->exposedRect;
-    for (QGraphicsItem* child : childItems())  // by z: the rows' order
+    for (QGraphicsItem* child : childItems()) {  // by z: the rows' order
+        const double z = child->zValue();
+        if (z <= zAbove)
+            continue;
+        if (z >= zBelow)
+            break;
         if ((child->flags() & ItemHasNoContents) && child->isVisible() && child->boundingRect().intersects(exposed))
             child->paint(painter, option, widget);
+    }
 }
 
 void CurveLayer::hold(const QRectF& childBounds)
@@ -72,6 +91,16 @@ void CurveGroups::fill(const std::vector<QGraphicsItem*>& items)
     }
     for (const Group& g : m_groups)
         m_scene.addItem(g.item);
+}
+
+void CurveGroups::paintCurves(QPainter* painter, const QRectF& sceneRect, double zAbove, double zBelow) const
+{
+    QStyleOptionGraphicsItem option;
+    for (const Group& g : m_groups)  // in stacking order
+        if (g.item->isVisible() && g.item->boundingRect().intersects(sceneRect)) {
+            option.exposedRect = g.item->sceneTransform().inverted().mapRect(sceneRect);
+            g.item->paintChildren(painter, &option, nullptr, zAbove, zBelow);
+        }
 }
 
 CurveGroups::Place CurveGroups::placeOf(int row) const

@@ -24,6 +24,8 @@ public:
     [[nodiscard]] int type() const override;
     [[nodiscard]] QRectF boundingRect() const override { return m_bounds; }
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
+    // The children it draws whose z lies strictly between zAbove and zBelow, in `exposed`.
+    void paintChildren(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget, double zAbove, double zBelow);
     void hold(const QRectF& childBounds);  // grows to hold a child's bounds (only ever grows)
     void fitChildren();                    // the children's bounds exactly, after some left
 
@@ -49,6 +51,9 @@ public:
     // The item of row `from` is now at row `to`.
     void move(int from, int to, QGraphicsItem* item);
     [[nodiscard]] int groupCount() const noexcept { return int(m_groups.size()); }
+    // The curves of `sceneRect` whose z (their row) lies strictly between zAbove and zBelow, in
+    // stacking order, as their layers draw them (a drag's backdrop: view/drag_backdrop.h).
+    void paintCurves(QPainter* painter, const QRectF& sceneRect, double zAbove, double zBelow) const;
 
 private:
     struct Group {

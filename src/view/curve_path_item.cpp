@@ -1,6 +1,7 @@
 #include "view/curve_path_item.h"
 
 #include "view/curve_groups.h"
+#include "view/drag_backdrop.h"
 
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
@@ -53,8 +54,10 @@ void CurvePathItem::repaint(const QRectF& area)
         update(area);
         return;
     }
-    if (const QRectF r = area.isNull() ? m_bounds : area; !r.isEmpty())
+    if (const QRectF r = area.isNull() ? m_bounds : area; !r.isEmpty()) {
         drawer->update(r);
+        DragBackdrop::repainted(*this, r);  // unless this curve is the dragged one, the pictures of it are stale
+    }
 }
 
 QVariant CurvePathItem::itemChange(GraphicsItemChange change, const QVariant& value)

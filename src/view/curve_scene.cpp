@@ -143,12 +143,19 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
     connect(&selection, &model::Selection::curvesSelectionChanged, this, &CurveScene::highlightSelectedCurves);
     connect(&selection, &model::Selection::pointsSelectionChanged, this, [this] { m_handles->update(); });
     connectTransformTool();
+    connectLiveEdits();
     rebuildItems();
+}
+
+void CurveScene::paintCurves(QPainter* painter, const QRectF& sceneRect, double zAbove, double zBelow) const
+{
+    m_groups.paintCurves(painter, sceneRect, zAbove, zBelow);
 }
 
 CurveScene::~CurveScene()
 {
     cancelGesture();  // puts a dragged point back while the items that hear of it still exist
+    liftForDrag(nullptr);
 }
 
 void CurveScene::rebuildItems()

@@ -73,6 +73,9 @@ public:
     void setAutomaticCombScale();
     [[nodiscard]] double combScale() const noexcept { return m_combScale; }
     void setViewExtent(double sceneUnits);  // the view's smaller side, in scene units
+    // The curves of `sceneRect` stacked strictly between zAbove and zBelow (their rows), as their
+    // layers draw them: what a view's drag backdrop paints (view/drag_backdrop.h).
+    void paintCurves(QPainter* painter, const QRectF& sceneRect, double zAbove, double zBelow) const;
     static constexpr double combViewFraction = 0.15;
 
     // The items' bounds: every visible curve and the handles, padded by a few pixels (the room
@@ -198,6 +201,9 @@ private:
         QString typed;       // a value typed during the gesture
     };
     void connectTransformTool();
+    // While a curve is dragged the views paint the others from pictures (view/drag_backdrop.h).
+    void connectLiveEdits();
+    void liftForDrag(CurvePathItem* item);  // nullptr: none
     void refreshTransformFrame();
     bool transformPress(const QPointF& pos, Qt::KeyboardModifiers modifiers);
     void transformMove(const QPointF& pos, Qt::KeyboardModifiers modifiers);

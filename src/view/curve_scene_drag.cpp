@@ -5,6 +5,9 @@
 #include "view/curve_scene.h"
 
 #include "model/point_drag.h"
+#include "view/curve_path_item.h"
+#include "view/drag_backdrop.h"
+#include "view/kind_ghosts_item.h"
 #include "view/snap_mark_item.h"
 
 #include <QGraphicsRectItem>
@@ -34,6 +37,36 @@ std::optional<SnapTarget> CurveScene::objectSnap(const QPointF& p, Qt::KeyboardM
     else
         m_snapMark->setVisible(false);
     return target;
+}
+
+void CurveScene::liftForDrag(CurvePathItem* item)
+{
+    for (QGraphicsView* view : views())
+        if (DragBackdrop* backdrop = DragBackdrop::of(view->viewport()))
+            backdrop->lift(item);
+}
+
+void CurveScene::connectLiveEdits()
+{
+    using model::Document;
+    connect(&m_document, &Document::liveEditBegan, this, [this](model::CurveId id) {
+        CurvePathItem* item = itemOf(id);
+        // the pictures hold what layers draw, under what is drawn above every curve; the ghosts of
+        // other kinds lie under the curves, and a curve in a pixmap cache is drawn by Qt itself,
+        // so with either the stacking would change
+        if (!item || !item->drawnByLayer() || m_document.curveCount() < 2 || m_ghosts->isVisible())
+            return;
+        for (const auto& [other, otherItem] : m_items)
+            if (!otherItem->drawnByLayer() && otherItem->isVisible())
+                return;
+        liftForDrag(item);
+    });
+    connect(&m_document, &Document::liveEditEnded, this, [this] { liftForDrag(nullptr); });
+    // a curve that comes, goes or changes rows changes the stacking the pictures hold
+    connect(&m_document, &Document::modelAboutToBeReset, this, [this] { liftForDrag(nullptr); });
+    connect(&m_document, &Document::curveAboutToBeInserted, this, [this] { liftForDrag(nullptr); });
+    connect(&m_document, &Document::curveAboutToBeRemoved, this, [this] { liftForDrag(nullptr); });
+    connect(&m_document, &Document::curveAboutToBeMoved, this, [this] { liftForDrag(nullptr); });
 }
 
 void CurveScene::beginHandleDrag(const HandleRef& handle, const QPointF& pos, Qt::KeyboardModifiers modifiers)

@@ -2,6 +2,7 @@
 
 #include "view/coordinate_input.h"
 #include "view/curve_scene.h"
+#include "view/drag_backdrop.h"
 
 #include <QCursor>
 #include <QKeyEvent>
@@ -56,6 +57,9 @@ CurveView::CurveView(CurveScene* scene, QWidget* parent) : QGraphicsView(scene, 
     // tenth of the first paint of 100,000 curves); every item here sets the pen, brush and hints
     // it draws with and saves around any other change, and so does the background
     setOptimizationFlag(QGraphicsView::DontSavePainterState);
+    m_backdrop = new DragBackdrop(
+        *this, [this](QPainter* painter, const QRectF& rect) { paintBackground(painter, rect); },
+        [scene](QPainter* painter, const QRectF& rect, double zAbove, double zBelow) { scene->paintCurves(painter, rect, zAbove, zBelow); });
     // another plane: the name in the corner, and what is in view, change
     connect(scene, &CurveScene::planeChanged, this, [this] {
         viewport()->update();
@@ -76,12 +80,14 @@ void CurveView::setActivePane(bool active)
 void CurveView::setUnits(model::Units units)
 {
     m_units = units;
+    m_backdrop->clear();
     viewport()->update();
 }
 
 void CurveView::setShowGrid(bool show)
 {
     m_showGrid = show;
+    m_backdrop->clear();
     resetCachedContent();
     viewport()->update();
 }
@@ -100,6 +106,7 @@ void CurveView::setFixedGridStep(double step)
 {
     m_fixedGridStep = std::isfinite(step) && step > 0.0 ? step : 0.0;
     m_scene->setGridStep(gridStep());
+    m_backdrop->clear();
     resetCachedContent();
     viewport()->update();
 }
@@ -355,6 +362,12 @@ void CurveView::resizeEvent(QResizeEvent* event)
 }
 
 void CurveView::drawBackground(QPainter* painter, const QRectF& rect)
+{
+    if (!m_backdrop->paint(painter, rect))  // a drag's frames come from pictures of what stays
+        paintBackground(painter, rect);
+}
+
+void CurveView::paintBackground(QPainter* painter, const QRectF& rect) const
 {
     painter->fillRect(rect, Qt::white);
     if (!m_showGrid)

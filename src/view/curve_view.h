@@ -13,6 +13,7 @@ class QLineEdit;
 namespace curves::view {
 
 class CurveScene;
+class DragBackdrop;
 
 class CurveView final : public QGraphicsView {
     Q_OBJECT
@@ -70,6 +71,7 @@ private:
     void closeCoordinateField();
     bool eventFilter(QObject* watched, QEvent* event) override;
     void drawViewName(QPainter* painter) const;
+    void paintBackground(QPainter* painter, const QRectF& rect) const;  // white, and the grid
     void applyZoom(double pixelsPerUnit, const QPointF& keepScenePoint, const QPoint& atViewport);
     void zoomChangedInternally();
     void updateSceneRect();
@@ -77,6 +79,7 @@ private:
     [[nodiscard]] QFont labelFont() const;
 
     CurveScene* m_scene;
+    DragBackdrop* m_backdrop = nullptr;  // a child of the viewport
     model::Units m_units = model::Units::Millimetres;
     bool m_showGrid = true;
     double m_fixedGridStep = 0.0;

@@ -7,6 +7,7 @@ foreach(test
         tst_handles_item
         tst_curve_scene
         tst_curve_groups
+        tst_drag_backdrop
         tst_space_camera
         tst_coordinate_input
         tst_object_snap)
