@@ -405,8 +405,11 @@ private:
         spec.kind = engine::CurveKind::Natural;
         spec.parameterization = engine::Parameterization::Chordal;
         std::vector<Vec3>& p = spec.points;
-        p.erase(std::unique(p.begin(), p.end()), p.end());
-        if (s.closed && p.size() > 2 && p.back() == p.front())
+        // neighbours the chordal knots cannot tell apart, as the engine judges them: equal, or
+        // so near that the chord's squared length underflows to zero
+        const auto together = [](const Vec3& a, const Vec3& b) { return !((b - a).squaredNorm() > 0.0); };
+        p.erase(std::unique(p.begin(), p.end(), together), p.end());
+        if (s.closed && p.size() > 2 && together(p.back(), p.front()))
             p.pop_back();  // the closing chord is the spline's own: a repeated first point would be a zero one
         if (p.size() < 2) {
             m_out.notes.push_back({ImportNote::Kind::Error, where, tr("its fit points are all one point: it draws nothing; it is left out")});

@@ -261,6 +261,12 @@ private slots:
         QCOMPARE(aba.curves.front().spec.points, (std::vector<Vec3>{{5, 5, 0}, {6, 5, 0}}));
         QVERIFY(!aba.curves.front().spec.closed);
         QVERIFY(std::holds_alternative<engine::PiecewiseCurve>(engine::PiecewiseCurve::build(aba.curves.front().spec)));
+        // fit points 1e-200 apart (found by fuzz_dxf_reader): not equal, but the chord's squared
+        // length is zero, which chordal knots cannot use: the second is left out
+        const io::ImportedDrawing near = read(entities(fit + "11\n0\n21\n0\n31\n0\n11\n1e-200\n21\n0\n31\n0\n11\n5\n21\n5\n31\n0\n"));
+        QCOMPARE(near.curves.size(), std::size_t(1));
+        QCOMPARE(near.curves.front().spec.points, (std::vector<Vec3>{{0, 0, 0}, {5, 5, 0}}));
+        QVERIFY(std::holds_alternative<engine::PiecewiseCurve>(engine::PiecewiseCurve::build(near.curves.front().spec)));
         // a block that inserts itself
         const io::ImportedDrawing loop = read("0\nSECTION\n2\nBLOCKS\n0\nBLOCK\n8\n0\n2\nLOOP\n70\n0\n10\n0\n20\n0\n30\n0\n"
                                               "0\nINSERT\n8\n0\n2\nLOOP\n10\n1\n20\n0\n30\n0\n0\nLINE\n8\n0\n10\n0\n20\n0\n30\n0\n11\n1\n21\n0\n31\n0\n"
