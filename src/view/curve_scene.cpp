@@ -147,11 +147,6 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
     rebuildItems();
 }
 
-void CurveScene::paintCurves(QPainter* painter, const QRectF& sceneRect, double zAbove, double zBelow) const
-{
-    m_groups.paintCurves(painter, sceneRect, zAbove, zBelow);
-}
-
 CurveScene::~CurveScene()
 {
     cancelGesture();  // puts a dragged point back while the items that hear of it still exist

@@ -39,6 +39,11 @@ std::optional<SnapTarget> CurveScene::objectSnap(const QPointF& p, Qt::KeyboardM
     return target;
 }
 
+void CurveScene::paintCurves(QPainter* painter, const QRectF& sceneRect, double zAbove, double zBelow) const
+{
+    m_groups.paintCurves(painter, sceneRect, zAbove, zBelow);
+}
+
 void CurveScene::liftForDrag(CurvePathItem* item)
 {
     for (QGraphicsView* view : views())

@@ -7,7 +7,6 @@
 #include <QStyleOptionGraphicsItem>
 
 #include <cmath>
-#include <cstdint>
 #include <limits>
 
 namespace curves::view {
@@ -16,7 +15,21 @@ namespace {
 
 int liftedViews = 0;  // views with a lifted curve anywhere: a curve's repaint asks nothing when none
 
+// The rectangle in an image's pixels of a rectangle in its logical (device-independent) pixels.
+QRectF inImagePixels(const QRect& logical, double ratio)
+{
+    return {logical.x() * ratio, logical.y() * ratio, logical.width() * ratio, logical.height() * ratio};
+}
+
 }  // namespace
+
+template <typename Visit>
+void DragBackdrop::forEachTile(const QRect& device, Visit visit)
+{
+    for (int row = device.top() / tilePixels; row <= device.bottom() / tilePixels; ++row)
+        for (int column = device.left() / tilePixels; column <= device.right() / tilePixels; ++column)
+            visit(column, row);
+}
 
 DragBackdrop::DragBackdrop(QGraphicsView& view, BackgroundPainter background, CurvesPainter curves)
     : QObject(view.viewport()), m_view(view), m_background(std::move(background)), m_curves(std::move(curves))
@@ -44,8 +57,8 @@ void DragBackdrop::lift(QGraphicsItem* item)
     // the view paints again, as it paints, what the drag showed from the tiles: a tile can differ
     // from the window's own paint in a few antialiased pixels (Qt rasterises a stroke a little
     // otherwise on an image of the viewport than on the window it belongs to)
-    for (const long long key : m_shown)
-        m_view.viewport()->update(QRect(int(std::int32_t(key & 0xffffffff)) * tilePixels, int(key >> 32) * tilePixels, tilePixels, tilePixels));
+    for (const auto& [column, row] : m_shown)
+        m_view.viewport()->update(QRect(column * tilePixels, row * tilePixels, tilePixels, tilePixels));
     m_shown.clear();
     clear();
     if (!item) {
@@ -60,11 +73,6 @@ void DragBackdrop::clear()
     m_tiles.clear();
 }
 
-long long DragBackdrop::keyOf(int column, int row) noexcept
-{
-    return (static_cast<long long>(row) << 32) | static_cast<unsigned int>(column);
-}
-
 void DragBackdrop::invalidate(const QRectF& sceneRect)
 {
     if (m_tiles.empty())
@@ -74,9 +82,7 @@ void DragBackdrop::invalidate(const QRectF& sceneRect)
     const QRect inView = device.intersected(m_view.viewport()->rect());
     if (inView.isEmpty())
         return;
-    for (int row = inView.top() / tilePixels; row <= inView.bottom() / tilePixels; ++row)
-        for (int column = inView.left() / tilePixels; column <= inView.right() / tilePixels; ++column)
-            m_tiles.erase(keyOf(column, row));
+    forEachTile(inView, [this](int column, int row) { m_tiles.erase({column, row}); });
 }
 
 void DragBackdrop::repainted(const QGraphicsItem& item, const QRectF& sceneRect)
@@ -111,14 +117,13 @@ void DragBackdrop::ensureImages()
 
 void DragBackdrop::paintTile(int column, int row)
 {
-    if (!m_tiles.insert(keyOf(column, row)).second)
+    if (!m_tiles.insert({column, row}).second)
         return;
     const QRect pixels(column * tilePixels, row * tilePixels, tilePixels, tilePixels);
     const QRectF scene = m_transform.inverted().mapRect(QRectF(pixels));
     const double z = m_lifted->zValue();
     constexpr double infinity = std::numeric_limits<double>::infinity();
-    const double ratio = m_scratch.devicePixelRatio();
-    const QRectF source(pixels.x() * ratio, pixels.y() * ratio, pixels.width() * ratio, pixels.height() * ratio);
+    const QRectF source = inImagePixels(pixels, m_scratch.devicePixelRatio());
     // painted unclipped into the scratch image and the tile copied from there: a clip would cut
     // the strokes where it ends, and Qt shades an antialiased stroke cut there otherwise
     auto paint = [&](QImage& into, const QColor& ground, double zAbove, double zBelow) {
@@ -156,13 +161,11 @@ bool DragBackdrop::paint(QPainter* painter, const QRectF& rect)
     const QRect device = now.mapRect(rect).toAlignedRect().intersected(m_view.viewport()->rect());
     if (device.isEmpty())
         return true;
-    for (int row = device.top() / tilePixels; row <= device.bottom() / tilePixels; ++row)
-        for (int column = device.left() / tilePixels; column <= device.right() / tilePixels; ++column) {
-            paintTile(column, row);
-            m_shown.insert(keyOf(column, row));
-        }
-    const double ratio = m_below.devicePixelRatio();
-    const QRectF source(device.x() * ratio, device.y() * ratio, device.width() * ratio, device.height() * ratio);  // image pixels
+    forEachTile(device, [this](int column, int row) {
+        paintTile(column, row);
+        m_shown.insert({column, row});
+    });
+    const QRectF source = inImagePixels(device, m_below.devicePixelRatio());
     const auto copy = [&](const QImage& image) {
         painter->save();
         painter->resetTransform();

@@ -61,7 +61,15 @@ public:
     [[nodiscard]] int tilesPainted() const noexcept { return m_tilesPainted; }  // for tests
 
 private:
-    [[nodiscard]] static long long keyOf(int column, int row) noexcept;
+    struct Tile {  // a tile's place: its column and row of tilePixels squares
+        int column, row;
+        friend bool operator==(const Tile&, const Tile&) = default;
+    };
+    struct TileHash {
+        std::size_t operator()(const Tile& t) const noexcept { return std::hash<long long>()((static_cast<long long>(t.row) << 32) ^ static_cast<unsigned>(t.column)); }
+    };
+    template <typename Visit>
+    static void forEachTile(const QRect& device, Visit visit);  // the tiles a viewport rectangle meets
     void ensureImages();
     void paintTile(int column, int row);
 
@@ -72,8 +80,8 @@ private:
     QTransform m_transform;  // the viewport transform the tiles were painted with
     QImage m_below, m_above;               // the viewport's size; freed when the drag ends
     QImage m_scratch;                      // where a tile is painted before it is copied
-    std::unordered_set<long long> m_tiles;  // the tiles of them painted
-    std::unordered_set<long long> m_shown;  // where frames were copied from the tiles (viewport tiles)
+    std::unordered_set<Tile, TileHash> m_tiles;  // the tiles of them painted
+    std::unordered_set<Tile, TileHash> m_shown;  // where frames were copied from them
     bool m_inUse = false;
     int m_tilesPainted = 0;
 };
