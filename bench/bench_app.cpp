@@ -111,6 +111,20 @@ void BM_DragStepManyCurves(benchmark::State& state)
     dragSteps(state, canvas, c.id, 1);
 }
 
+// The reference for the one above: the same curve dragged at the same zoom with the drawing's
+// first and last curves alone beside it (they keep zoom-to-fit where it was), no others.
+void BM_DragStepLoneCurve(benchmark::State& state)
+{
+    const int m = int(state.range(0));
+    model::Project many = manyCurvesProject(m);
+    model::Project lone;
+    for (int row : {0, m / 2, m - 1})
+        lone.curves.push_back(many.curves[std::size_t(row)]);
+    Canvas canvas;
+    canvas.open(lone);
+    dragSteps(state, canvas, canvas.document.curveAt(1).id, 1);
+}
+
 // The same drag at an editing zoom (the dragged curve and its neighbours filling the view):
 // what the step costs beyond the curves it repaints, which at zoom-to-fit of 1e5 curves are
 // hundreds under the few pixels a small curve covers.
@@ -249,6 +263,7 @@ BENCHMARK_CAPTURE(BM_DragStep, bezier, BenchKind::Bezier)->Name("drag_step/bezie
 BENCHMARK_CAPTURE(BM_DragStep, bspline, BenchKind::BSpline)->Name("drag_step/bspline")->Apply(sizes);
 BENCHMARK(BM_DragStepManyCurvesZoomed)->Name("drag_step/many-curves-zoomed")->Apply(curveCounts);
 BENCHMARK(BM_DragStepManyCurves)->Name("drag_step/many-curves")->Apply(curveCounts);
+BENCHMARK(BM_DragStepLoneCurve)->Name("drag_step/lone-curve")->Apply(curveCounts);
 BENCHMARK(BM_PaintFit)->Name("paint_fit")->Apply(sizes);
 BENCHMARK(BM_Open)->Name("open")->Apply(sizes);
 BENCHMARK(BM_OpenCurves)->Name("open_curves")->Apply(curveCounts);

@@ -3,6 +3,7 @@
 #include "view/curve_groups.h"
 #include "view/drag_backdrop.h"
 
+#include <QGraphicsScene>
 #include <QPainter>
 #include <QStyleOptionGraphicsItem>
 
@@ -36,15 +37,32 @@ CurvePathItem::CurvePathItem(const model::Document& document, model::CurveId id,
     refresh();
 }
 
+void CurvePathItem::setLayer(CurveLayer* layer)
+{
+    if (drawnByLayer())
+        repaint();  // where the old layer drew it
+    m_layer = layer;
+    choosePainter();
+    if (CurveLayer* drawer = this->layer()) {
+        drawer->hold(m_bounds);
+        repaint();
+    }
+}
+
 void CurvePathItem::choosePainter()
 {
-    const bool layered = parentItem() && parentItem()->type() == CurveLayerType;
-    setFlag(ItemHasNoContents, layered && cacheMode() == NoCache);
+    QGraphicsItem* parent = m_layer && cacheMode() != NoCache ? m_layer : nullptr;
+    if (parentItem() == parent)
+        return;
+    if (!parent && scene())
+        scene()->removeItem(this);  // Qt repaints where it painted it
+    else
+        setParentItem(parent);  // enters the layer's scene, where Qt paints it
 }
 
 CurveLayer* CurvePathItem::layer() const
 {
-    return drawnByLayer() ? static_cast<CurveLayer*>(parentItem()) : nullptr;
+    return drawnByLayer() ? m_layer : nullptr;
 }
 
 void CurvePathItem::repaint(const QRectF& area)
@@ -56,21 +74,18 @@ void CurvePathItem::repaint(const QRectF& area)
     }
     if (const QRectF r = area.isNull() ? m_bounds : area; !r.isEmpty()) {
         drawer->update(r);
-        DragBackdrop::repainted(*this, r);  // unless this curve is the dragged one, the pictures of it are stale
+        DragBackdrop::repainted(*this, drawer->scene(), r);  // unless this curve is the dragged one, the pictures of it are stale
     }
 }
 
 QVariant CurvePathItem::itemChange(GraphicsItemChange change, const QVariant& value)
 {
     switch (change) {
-    case ItemParentHasChanged:
-        choosePainter();
-        if (CurveLayer* drawer = layer())
-            drawer->hold(m_bounds);
-        repaint();
-        break;
-    case ItemVisibleHasChanged:
-    case ItemZValueHasChanged:  // Qt repaints what it paints itself; a layer's curve is repainted here
+    case ItemZValueHasChanged:
+        if (m_layer)
+            m_layer->restacked();
+        [[fallthrough]];
+    case ItemVisibleHasChanged:  // Qt repaints what it paints itself; a layer's curve is repainted here
         if (drawnByLayer())
             repaint();
         break;

@@ -48,10 +48,12 @@ public:
     [[nodiscard]] long long chunkBuilds() const noexcept { return m_chunkBuilds; }
 
     [[nodiscard]] QRectF boundingRect() const override;
-    // Under a CurveLayer a curve is drawn by it (Qt paints the layer, not each curve), unless it
-    // is dense enough to keep a pixmap cache of its own; paint() draws it either way.
+    // A curve of a CurveLayer is drawn by it and is in no scene, unless it is dense enough to
+    // keep a pixmap cache of its own: then it is the layer's child, and Qt paints it. paint()
+    // draws it either way.
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
-    [[nodiscard]] bool drawnByLayer() const { return flags() & ItemHasNoContents; }
+    [[nodiscard]] bool drawnByLayer() const { return m_layer && cacheMode() == NoCache; }
+    void setLayer(CurveLayer* layer);  // CurveLayer's: the layer the curve now belongs to, or none
 
     // Segments a chunk holds: few, so that a local edit repaints little (a chunk is repainted
     // whole), but more on a curve dense enough for its pixmap cache, whose chunks are small on
@@ -79,7 +81,7 @@ private:
     };
     QVariant itemChange(GraphicsItemChange change, const QVariant& value) override;
     [[nodiscard]] const engine::PiecewiseCurve* curve() const;
-    void choosePainter();  // the layer, or the item itself (cached)
+    void choosePainter();  // the layer, or the item itself as the layer's child (cached)
     [[nodiscard]] CurveLayer* layer() const;  // the layer drawing the curve, if one does
     void repaint(const QRectF& area = {});  // where the curve is drawn (null: all of it)
     void buildChunk(std::size_t chunk);
@@ -97,6 +99,7 @@ private:
     const model::Document& m_document;
     model::CurveId m_id;
     const Projection* m_view;
+    CurveLayer* m_layer = nullptr;
     std::vector<Chunk> m_chunks;
     std::vector<PolygonChunk> m_polygon;  // control polygon (also the unsolvable curve's stand-in)
     QRectF m_bounds;

@@ -78,11 +78,9 @@ CurveScene::CurveScene(const model::Document& document, model::Editor& editor, m
     });
     connect(&document, &Document::curveRemoved, this, [this](model::CurveId id, int row) {
         if (auto it = m_items.find(id); it != m_items.end()) {
-            if (QGraphicsItem* layer = it->second->parentItem())
-                layer->update(it->second->boundingRect());  // Qt repaints only where it painted the item itself
+            m_groups.remove(row, it->second);  // its layer repaints where it drew it
             delete it->second;
             m_items.erase(it);
-            m_groups.remove(row);
         }
         restack(row);
     });
@@ -158,7 +156,7 @@ void CurveScene::rebuildItems()
     cancelGesture();
     m_groups.clear();  // and every curve item with them
     m_items.clear();
-    std::vector<QGraphicsItem*> made;
+    std::vector<CurvePathItem*> made;
     made.reserve(std::size_t(m_document.curveCount()));
     for (const model::CurveData& c : m_document.project().curves) {
         CurvePathItem* item = makeItem(c.id);

@@ -123,6 +123,9 @@ public:
     // The view plane (View > Top, Front, Right): every item is rebuilt as seen from there.
     void setPlane(Plane plane);
     [[nodiscard]] const Projection& projection() const noexcept { return m_projection; }
+    // The item drawing a curve (its layer's: in no scene unless it keeps a pixmap cache), or null.
+    [[nodiscard]] CurvePathItem* itemOf(model::CurveId id) const;
+    [[nodiscard]] const CurveGroups& groups() const noexcept { return m_groups; }
 
 signals:
     void cursorMoved(const QPointF& inPlane);  // the two document coordinates the view shows
@@ -156,7 +159,6 @@ private:
     };
 
     void rebuildItems();
-    [[nodiscard]] CurvePathItem* itemOf(model::CurveId id) const;
     [[nodiscard]] static QRectF withRoom(const QRectF& drawing);
     void cover(const CurvePathItem& item);  // grows the scene's rectangle to hold the item
     // A configured item for the curve, in no scene yet (CurveGroups places it).

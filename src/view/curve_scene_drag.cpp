@@ -59,11 +59,8 @@ void CurveScene::connectLiveEdits()
         // the pictures hold what layers draw, under what is drawn above every curve; the ghosts of
         // other kinds lie under the curves, and a curve in a pixmap cache is drawn by Qt itself,
         // so with either the stacking would change
-        if (!item || !item->drawnByLayer() || m_document.curveCount() < 2 || m_ghosts->isVisible())
+        if (!item || !item->drawnByLayer() || m_document.curveCount() < 2 || m_ghosts->isVisible() || m_groups.anyPaintsItself())
             return;
-        for (const auto& [other, otherItem] : m_items)
-            if (!otherItem->drawnByLayer() && otherItem->isVisible())
-                return;
         liftForDrag(item);
     });
     connect(&m_document, &Document::liveEditEnded, this, [this] { liftForDrag(nullptr); });

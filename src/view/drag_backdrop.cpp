@@ -85,11 +85,11 @@ void DragBackdrop::invalidate(const QRectF& sceneRect)
     forEachTile(inView, [this](int column, int row) { m_tiles.erase({column, row}); });
 }
 
-void DragBackdrop::repainted(const QGraphicsItem& item, const QRectF& sceneRect)
+void DragBackdrop::repainted(const QGraphicsItem& item, const QGraphicsScene* scene, const QRectF& sceneRect)
 {
-    if (liftedViews == 0 || !item.scene())
+    if (liftedViews == 0 || !scene)
         return;
-    for (QGraphicsView* view : item.scene()->views())
+    for (QGraphicsView* view : scene->views())
         if (DragBackdrop* backdrop = of(view->viewport()); backdrop && backdrop->m_lifted && backdrop->m_lifted != &item)
             backdrop->invalidate(item.sceneTransform().mapRect(sceneRect));
 }

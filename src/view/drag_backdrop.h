@@ -20,6 +20,7 @@
 #include <unordered_set>
 
 class QGraphicsItem;
+class QGraphicsScene;
 class QGraphicsView;
 class QPainter;
 
@@ -54,9 +55,9 @@ public:
     // Whether the frame being painted comes from the tiles: the curve layers then paint nothing.
     [[nodiscard]] bool inUse() const noexcept { return m_inUse; }
     [[nodiscard]] static bool inUse(const QWidget* viewport);
-    // What a curve item's repaint of `sceneRect` means for every view's tiles: unless the item is
-    // the lifted one, the tiles under it are stale.
-    static void repainted(const QGraphicsItem& item, const QRectF& sceneRect);
+    // What a curve item's repaint of `sceneRect` means for the tiles of every view of `scene`
+    // (its layer's: the item is in none): unless the item is the lifted one, they are stale.
+    static void repainted(const QGraphicsItem& item, const QGraphicsScene* scene, const QRectF& sceneRect);
 
     [[nodiscard]] int tilesPainted() const noexcept { return m_tilesPainted; }  // for tests
 

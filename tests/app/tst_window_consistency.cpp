@@ -168,8 +168,8 @@ private slots:
         QVERIFY(action("actionCombScaleAutomatic")->isChecked());
         auto longest = [this] {
             double k = 0.0;
-            for (QGraphicsItem* i : window->scene()->items())
-                if (auto* item = qgraphicsitem_cast<view::CurvePathItem*>(i))
+            for (const model::CurveData& c : window->document().project().curves)
+                if (const view::CurvePathItem* item = window->scene()->itemOf(c.id))
                     k = std::max(k, item->combMaxCurvature());
             return k * window->scene()->combScale();  // in scene units
         };

@@ -60,10 +60,7 @@ struct Canvas {
 
     [[nodiscard]] view::CurvePathItem* itemOf(model::CurveId id) const
     {
-        for (QGraphicsItem* i : scene->items())
-            if (auto* item = qgraphicsitem_cast<view::CurvePathItem*>(i); item && item->curveId() == id)
-                return item;
-        return nullptr;
+        return scene->itemOf(id);
     }
 };
 

@@ -9,6 +9,9 @@
 #include <QRandomGenerator>
 #include <QScreen>
 
+#include <cmath>
+#include <numeric>
+
 using namespace curves;
 using engine::Vec3;
 
@@ -35,14 +38,16 @@ class CurveGroupsTest final : public QObject {
     Q_OBJECT
 
 private:
-    // The curves' ids in the scene's stacking order, bottom first.
+    // The curves' ids in the scene's stacking order, bottom first: the layers as Qt stacks
+    // them, each with its curves in the order it draws them.
     static std::vector<model::CurveId> stacked(const view::CurveScene& scene)
     {
         std::vector<model::CurveId> ids;
         const QList<QGraphicsItem*> items = scene.items(Qt::AscendingOrder);
         for (QGraphicsItem* item : items)
-            if (const auto* c = qgraphicsitem_cast<const view::CurvePathItem*>(item))
-                ids.push_back(c->curveId());
+            if (item->type() == view::CurveLayerType)
+                for (const view::CurvePathItem* c : static_cast<const view::CurveLayer*>(item)->curves())
+                    ids.push_back(c->curveId());
         return ids;
     }
     static std::vector<model::CurveId> rows(const model::Document& doc)
@@ -64,19 +69,14 @@ private:
     static bool groupsHoldConsecutiveRows(const view::CurveScene& scene, const model::Document& doc)
     {
         std::vector<std::pair<int, int>> runs;
-        const QList<QGraphicsItem*> items = scene.items();
-        for (const QGraphicsItem* item : items) {
-            if (item->parentItem() || item->childItems().isEmpty())
-                continue;
-            std::vector<int> rowsOfChildren;
-            const QList<QGraphicsItem*> children = item->childItems();
-            for (const QGraphicsItem* child : children)
-                if (const auto* c = qgraphicsitem_cast<const view::CurvePathItem*>(child))
-                    rowsOfChildren.push_back(doc.rowOf(c->curveId()));
-            std::sort(rowsOfChildren.begin(), rowsOfChildren.end());
-            if (rowsOfChildren.empty() || rowsOfChildren.back() - rowsOfChildren.front() + 1 != int(rowsOfChildren.size()))
+        for (int g = 0; g < scene.groups().groupCount(); ++g) {
+            std::vector<int> rowsOfCurves;
+            for (const view::CurvePathItem* c : scene.groups().group(g)->curves())
+                rowsOfCurves.push_back(doc.rowOf(c->curveId()));
+            std::sort(rowsOfCurves.begin(), rowsOfCurves.end());
+            if (rowsOfCurves.empty() || rowsOfCurves.back() - rowsOfCurves.front() + 1 != int(rowsOfCurves.size()))
                 return false;
-            runs.emplace_back(rowsOfChildren.front(), rowsOfChildren.back());
+            runs.emplace_back(rowsOfCurves.front(), rowsOfCurves.back());
         }
         std::sort(runs.begin(), runs.end());
         for (std::size_t k = 1; k < runs.size(); ++k)
@@ -84,13 +84,11 @@ private:
                 return false;
         return true;
     }
-    static qsizetype largestGroup(const view::CurveScene& scene)
+    static std::size_t largestGroup(const view::CurveScene& scene)
     {
-        qsizetype largest = 0;
-        const QList<QGraphicsItem*> items = scene.items();
-        for (const QGraphicsItem* item : items)
-            if (!item->parentItem())
-                largest = std::max(largest, item->childItems().size());
+        std::size_t largest = 0;
+        for (int g = 0; g < scene.groups().groupCount(); ++g)
+            largest = std::max(largest, scene.groups().group(g)->curves().size());
         return largest;
     }
 
@@ -162,6 +160,48 @@ private slots:
         QVERIFY(settledMatches("both undone"));
     }
 
+    // Curves are in no scene: their layer draws them, and Qt walks a handful of layers a frame,
+    // not their hundreds of curves. A curve dense enough for a pixmap cache is the layer's child,
+    // painted by Qt; it moves between the two as it grows past the threshold and shrinks back.
+    void aDenseCurveIsQtsChildTheOthersAreInNoScene()
+    {
+        test::Canvas canvas;
+        canvas.doc.reset(smallCurves(600));
+        QCOMPARE(canvas.itemOf(canvas.doc.curveAt(300).id)->scene(), nullptr);
+        QVERIFY(canvas.scene->items().size() < 40);
+        std::vector<Vec3> wavy;
+        for (int k = 0; k < view::CurvePathItem::cachedSegments + 2; ++k)
+            wavy.push_back(Vec3(0.3 * k, 200.0 + 20.0 * std::sin(0.05 * k), 0));
+        canvas.editor.addCurve(test::makeCurve(engine::CurveKind::CatmullRom, wavy, QStringLiteral("dense")), 300);
+        const model::CurveId dense = canvas.doc.curveAt(300).id;
+        view::CurvePathItem* item = canvas.itemOf(dense);
+        QVERIFY(!item->drawnByLayer());
+        QCOMPARE(item->scene(), canvas.scene.get());
+        QVERIFY(item->parentItem() && item->parentItem()->type() == view::CurveLayerType);
+        QVERIFY(canvas.scene->groups().anyPaintsItself());
+        QVERIFY(groupsHoldConsecutiveRows(*canvas.scene, canvas.doc));
+        std::vector<int> most(wavy.size() - 10);
+        std::iota(most.begin(), most.end(), 5);
+        canvas.view->zoomToFit();
+        const auto showsAFreshPaint = [&] {
+            QCoreApplication::processEvents();
+            QTest::qWait(20);
+            return differingPixels(shown(*canvas.view), paintedAfresh(*canvas.view)) == 0;
+        };
+        QVERIFY(showsAFreshPaint());
+        QVERIFY(canvas.editor.deletePoints(dense, most));  // sparse again: its layer draws it
+        QVERIFY(item->drawnByLayer());
+        QCOMPARE(item->scene(), nullptr);
+        QVERIFY(!canvas.scene->groups().anyPaintsItself());
+        QVERIFY(showsAFreshPaint());
+        canvas.doc.undoStack().undo();
+        QCOMPARE(item->scene(), canvas.scene.get());
+        QVERIFY(showsAFreshPaint());
+        canvas.editor.setVisible(dense, false);
+        QVERIFY(!canvas.scene->groups().anyPaintsItself());  // a hidden one paints nothing
+        QCOMPARE(stacked(*canvas.scene), rows(canvas.doc));
+    }
+
     void stackingFollowsTheRowsThroughEveryEdit()
     {
         test::Canvas canvas;
@@ -180,7 +220,7 @@ private slots:
         }
         QCOMPARE(stacked(*canvas.scene), rows(canvas.doc));
         QVERIFY(topLevelItems(*canvas.scene) < 60);
-        QVERIFY2(largestGroup(*canvas.scene) <= 1025, qPrintable(QString::number(largestGroup(*canvas.scene))));
+        QVERIFY2(largestGroup(*canvas.scene) <= std::size_t(view::CurveGroups::largestRows) + 1, qPrintable(QString::number(qulonglong(largestGroup(*canvas.scene)))));
         // moves up and down, removals, then undo of all of it
         for (int k = 0; k < 300; ++k) {
             const int n = canvas.doc.curveCount();
@@ -213,10 +253,10 @@ private slots:
     {
         test::Canvas canvas;
         std::vector<model::CurveData> first;
-        for (int i = 0; i < 256; ++i)
+        for (int i = 0; i < view::CurveGroups::filledRows; ++i)
             first.push_back(smallCurve(i));
         canvas.editor.addCurves(std::move(first), QStringLiteral("Import"));
-        for (int k = 0; canvas.doc.curveCount() < 3 + 1024; ++k)  // one group grows to 1024
+        for (int k = 0; canvas.doc.curveCount() < 3 + view::CurveGroups::largestRows; ++k)  // one group grows to the most
             canvas.editor.addCurve(smallCurve(k), 100);
         for (int k = 0; k < 40; ++k) {
             const int from = (k * 97) % canvas.doc.curveCount(), to = (k * 389 + 500) % canvas.doc.curveCount();
@@ -224,6 +264,8 @@ private slots:
         }
         for (int row = 0; row < canvas.doc.curveCount(); row += 37)
             canvas.editor.addCurve(smallCurve(row), row);
+        QVERIFY(canvas.scene->groups().groupCount() >= 3);  // the full one was split
+        QVERIFY(largestGroup(*canvas.scene) <= std::size_t(view::CurveGroups::largestRows));
         QCOMPARE(stacked(*canvas.scene), rows(canvas.doc));
         QVERIFY(groupsHoldConsecutiveRows(*canvas.scene, canvas.doc));
     }
@@ -234,15 +276,12 @@ private slots:
         canvas.doc.reset(smallCurves(2000));
         QCOMPARE(stacked(*canvas.scene), rows(canvas.doc));
         QVERIFY(topLevelItems(*canvas.scene) < 30);
-        // the curve under a point of it is found through its group
+        // a click on a curve makes it current (the scene finds it in the document, not among items)
         const model::CurveData& c = canvas.doc.curveAt(1234);
         const QPointF onIt = canvas.scene->projection().toScene(c.spec.points[1]);
-        bool found = false;
-        const QList<QGraphicsItem*> items = canvas.scene->items(onIt);
-        for (QGraphicsItem* item : items)
-            if (const auto* path = qgraphicsitem_cast<const view::CurvePathItem*>(item))
-                found = found || path->curveId() == c.id;
-        QVERIFY(found);
+        canvas.view->centerOn(onIt);
+        QTest::mouseClick(canvas.view->viewport(), Qt::LeftButton, {}, canvas.view->mapFromScene(onIt));
+        QCOMPARE(canvas.selection.currentCurve(), c.id);
         canvas.doc.reset(model::Project{});
         QCOMPARE(stacked(*canvas.scene).size(), std::size_t(0));
     }
