@@ -72,7 +72,7 @@ void CurveLayer::release(CurvePathItem* curve)
 
 std::vector<CurvePathItem*> CurveLayer::releaseAbove(std::size_t keep)
 {
-    curves();  // sorted
+    (void)curves();  // sorted
     std::vector<CurvePathItem*> above(m_curves.begin() + std::ptrdiff_t(std::min(keep, m_curves.size())), m_curves.end());
     m_curves.resize(m_curves.size() - above.size());
     for (CurvePathItem* curve : above)
