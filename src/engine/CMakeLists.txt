@@ -21,6 +21,7 @@ add_library(curves_engine STATIC
     flatten.cpp
     global_spline.cpp
     global_window.cpp
+    hobby.cpp
     kind_comparison.cpp
     knots.cpp
     local_spline.cpp

@@ -131,7 +131,8 @@ MapFit mapFit(const CurveSpec& spec, const AffineMap& input)
             return MapFit::Breaks;
         return keepsGraphsExactly(map.linear) ? MapFit::Exact : MapFit::Reshapes;
     }
-    if (usesParameterization(spec.kind) && spec.parameterization != Parameterization::Uniform) {
+    // chord lengths and angles: only a similarity maps the curve to the one through the mapped points
+    if ((usesParameterization(spec.kind) && spec.parameterization != Parameterization::Uniform) || spec.kind == CurveKind::Hobby) {
         // a 2-D curve's similarity is judged on its plane (its z scale is irrelevant)
         AffineMap judged = map;
         if (is2D(spec))

@@ -2,7 +2,8 @@
 // Affine maps of whole curves (move, rotate, scale, mirror) and which kinds they map exactly.
 // A kind is invariant under a map when the curve solved from the mapped points is the mapped
 // curve: every cubic kind with uniform knots under any affine map; chordal and centripetal knots
-// under similarities only (their knot intervals are distances); graph kinds y(x) only under maps
+// and Hobby's splines under similarities only (their knot intervals, or chords and angles, are
+// distances); graph kinds y(x) only under maps
 // x' = a x + b (a > 0), y' = c y + d x + e, which keep x increasing and a graph a graph.
 
 #include "engine/curve_spec.h"

@@ -57,6 +57,7 @@ CurveSpec convertedSpec(const CurveSpec& spec, const PiecewiseCurve& curve, Curv
         return out;
     const bool solved = curve.segmentCount() > 0;
     out.nodes.clear();
+    out.tensions.clear();  // only a Hobby spline has them, and it becomes another kind
     if (target == CurveKind::Bezier) {
         if (solved)
             out.points = bezierPoints(curve, spec.closed);
@@ -99,6 +100,7 @@ std::optional<CurveSpec> reversedSpec(const CurveSpec& spec)
     std::reverse(out.points.begin(), out.points.end());
     std::reverse(out.tangents.begin(), out.tangents.end());
     std::reverse(out.nodes.begin(), out.nodes.end());
+    std::reverse(out.tensions.begin(), out.tensions.end());
     for (Vec3& m : out.tangents)
         m = -m;
     if (spec.closed && !out.points.empty()) {
@@ -108,6 +110,8 @@ std::optional<CurveSpec> reversedSpec(const CurveSpec& spec)
             std::rotate(out.tangents.rbegin(), out.tangents.rbegin() + 1, out.tangents.rend());
         if (!out.nodes.empty())
             std::rotate(out.nodes.rbegin(), out.nodes.rbegin() + 1, out.nodes.rend());
+        if (!out.tensions.empty())
+            std::rotate(out.tensions.rbegin(), out.tensions.rbegin() + 1, out.tensions.rend());
     }
     std::swap(out.start, out.end);
     out.start.derivative = -out.start.derivative;
@@ -153,6 +157,10 @@ PointInsertion insertedOnCurve(const CurveSpec& spec, const PiecewiseCurve& curv
     points.insert(points.begin() + index, p);
     if (spec.kind == CurveKind::Hermite)  // the curve's tangent there, halved so both new pieces keep a similar speed
         result.spec.tangents.insert(result.spec.tangents.begin() + index, 0.5 * curve.derivative(segment, t));
+    if (spec.kind == CurveKind::Hobby && !result.spec.tangents.empty())
+        result.spec.tangents.insert(result.spec.tangents.begin() + index, Vec3::Zero());  // free
+    if (!result.spec.tensions.empty())
+        result.spec.tensions.insert(result.spec.tensions.begin() + index, 1.0);
     result.index = index;
     return result;
 }

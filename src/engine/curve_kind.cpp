@@ -17,6 +17,7 @@ constexpr KindNames kindTable[] = {
     {CurveKind::Cardinal, "cardinal", "cardinal spline"},
     {CurveKind::Bezier, "bezier", "Bézier curve"},
     {CurveKind::BSpline, "bspline", "B-spline"},
+    {CurveKind::Hobby, "hobby", "Hobby spline"},
 };
 constexpr std::string_view parameterizationNames[] = {"uniform", "chordal", "centripetal"};
 }  // namespace

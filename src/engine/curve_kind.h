@@ -7,17 +7,17 @@
 
 namespace curves::engine {
 
-enum class CurveKind { Polynomial, Function, Natural, Hermite, CatmullRom, Cardinal, Bezier, BSpline };
+enum class CurveKind { Polynomial, Function, Natural, Hermite, CatmullRom, Cardinal, Bezier, BSpline, Hobby };
 enum class Parameterization { Uniform, Chordal, Centripetal };
 
 inline constexpr CurveKind allCurveKinds[] = {
     CurveKind::Polynomial, CurveKind::Function, CurveKind::Natural, CurveKind::Hermite,
-    CurveKind::CatmullRom, CurveKind::Cardinal, CurveKind::Bezier, CurveKind::BSpline};
+    CurveKind::CatmullRom, CurveKind::Cardinal, CurveKind::Bezier, CurveKind::BSpline, CurveKind::Hobby};
 inline constexpr Parameterization allParameterizations[] = {
     Parameterization::Uniform, Parameterization::Chordal, Parameterization::Centripetal};
 
 // File-format names: "polynomial", "function", "natural", "hermite", "catmull-rom", "cardinal",
-// "bezier", "bspline"; and "uniform", "chordal", "centripetal".
+// "bezier", "bspline", "hobby"; and "uniform", "chordal", "centripetal".
 [[nodiscard]] std::string_view kindName(CurveKind kind) noexcept;
 [[nodiscard]] std::optional<CurveKind> kindFromName(std::string_view name) noexcept;
 [[nodiscard]] std::string_view parameterizationName(Parameterization p) noexcept;
@@ -34,7 +34,7 @@ inline constexpr Parameterization allParameterizations[] = {
 // Local kinds: moving a point changes only nearby segments. Global: one solve for the whole curve.
 [[nodiscard]] constexpr bool isLocalKind(CurveKind k) noexcept
 {
-    return !isGraphKind(k) && k != CurveKind::Natural;
+    return !isGraphKind(k) && k != CurveKind::Natural && k != CurveKind::Hobby;
 }
 // Interpolating kinds pass through every point; Bézier and B-spline approximate some of them.
 [[nodiscard]] constexpr bool isInterpolatingKind(CurveKind k) noexcept
@@ -50,6 +50,21 @@ inline constexpr Parameterization allParameterizations[] = {
 [[nodiscard]] constexpr bool usesEndConditions(CurveKind k) noexcept
 {
     return k == CurveKind::Natural || k == CurveKind::Function;
+}
+// Kinds with a curl at each end of an open curve, and a tension at every point (Hobby's).
+[[nodiscard]] constexpr bool usesCurls(CurveKind k) noexcept
+{
+    return k == CurveKind::Hobby;
+}
+// Kinds that take a direction at some points and leave the others free (a zero tangent).
+[[nodiscard]] constexpr bool takesGivenDirections(CurveKind k) noexcept
+{
+    return k == CurveKind::Hobby;
+}
+// Kinds drawn in the plane only.
+[[nodiscard]] constexpr bool isPlanarKind(CurveKind k) noexcept
+{
+    return isGraphKind(k) || k == CurveKind::Hobby;
 }
 
 // Fewest points a kind accepts: 2 open / 3 closed for interpolating kinds, Bézier 4 open / 3

@@ -17,6 +17,7 @@ struct EndCondition {
     Type type = Type::Natural;
     Vec3 derivative = Vec3::Zero();  // natural kind, clamped: the vector dP/du at the end
     double slope = 0.0;              // function kind, clamped: the slope dy/dx at the end
+    double curl = 1.0;               // hobby kind, open: the end's curl (0 straightens it)
 
     friend bool operator==(const EndCondition&, const EndCondition&) = default;
 };
@@ -33,7 +34,8 @@ struct CurveSpec {
     double tension = 0.0;  // cardinal only, in [-1, 1]
     EndCondition start, end;
     std::vector<Vec3> points;
-    std::vector<Vec3> tangents;  // hermite only: dP/dt at each point
+    std::vector<Vec3> tangents;  // hermite: dP/dt at each point; hobby: a direction, or zero where free (or none)
+    std::vector<double> tensions;  // hobby only: one per point (at least 3/4), or none when all are 1
     std::vector<NodeType> nodes;  // bezier only: one per anchor (points 0, 3, ...), or none when all are corners
 
     friend bool operator==(const CurveSpec&, const CurveSpec&) = default;

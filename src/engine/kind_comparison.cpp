@@ -55,6 +55,8 @@ std::vector<KindGhost> comparedKinds(const CurveSpec& spec)
     offer(CurveKind::Natural, "natural" + knotsName, knots, 0.0);
     offer(CurveKind::CatmullRom, "Catmull-Rom, centripetal", Parameterization::Centripetal, 0.0);
     offer(CurveKind::Cardinal, "cardinal, tension 0.5", Parameterization::Uniform, 0.5);
+    if (spec.dimension == 2)
+        offer(CurveKind::Hobby, "Hobby", Parameterization::Uniform, 0.0);
     if (graph && base.points.size() <= comparedPolynomialPoints)
         offer(CurveKind::Polynomial, "polynomial", Parameterization::Uniform, 0.0);
     return ghosts;

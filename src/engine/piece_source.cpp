@@ -14,7 +14,8 @@ PieceSourceResult PieceSource::make(const CurveSpec& spec)
     PieceSource source;
     source.m_spec = &spec;
     switch (spec.kind) {
-    case CurveKind::Polynomial: {  // small (a few dozen points at most): held whole
+    case CurveKind::Polynomial:  // small (a few dozen points at most): held whole
+    case CurveKind::Hobby: {     // its angles need the whole solve: held whole as well
         BuildResult built = PiecewiseCurve::build(spec);
         if (auto* e = std::get_if<SpecError>(&built))
             return std::move(*e);

@@ -1,6 +1,7 @@
 #include "engine/piecewise_curve.h"
 
 #include "engine/global_spline.h"
+#include "engine/hobby.h"
 #include "engine/validate.h"
 
 #include <algorithm>
@@ -41,6 +42,11 @@ BuildResult PiecewiseCurve::assemble(const CurveSpec& spec, std::vector<CubicBez
         }
         return curve;
     }
+    case CurveKind::Hobby:
+        curve.m_bezier = hobbySegments(spec, std::move(storage));
+        if (curve.m_bezier.empty())
+            return overflowError();
+        return curve;
     default:
         curve.m_bezier = std::move(storage);
         curve.m_bezier.resize(static_cast<std::size_t>(curve.m_segmentCount));

@@ -109,13 +109,21 @@ std::optional<SplitResult> splitBSplineAtJoint(const CurveSpec& spec, const Piec
                        Fidelity::Exact};
 }
 
-std::optional<SplitResult> splitInterpolatingAtPoint(const CurveSpec& spec, const PiecewiseCurve& curve, int index)
+std::optional<SplitResult> splitInterpolatingAtPoint(const CurveSpec& original, const PiecewiseCurve& curve, int index)
 {
-    const int n = static_cast<int>(spec.points.size());
-    const bool keepsShape = spec.kind == CurveKind::Hermite || usesEndConditions(spec.kind);
+    const int n = static_cast<int>(original.points.size());
+    CurveSpec spec = original;
+    const bool hobby = spec.kind == CurveKind::Hobby;
+    if (hobby && index >= 0 && index < curve.segmentCount()) {
+        // the cut keeps the curve's direction there: each part then solves the same rows
+        spec.tangents.resize(spec.points.size(), Vec3::Zero());
+        spec.tangents[std::size_t(index)] = curve.derivative(index, 0.0);
+    }
+    const bool keepsShape = spec.kind == CurveKind::Hermite || usesEndConditions(spec.kind) || hobby;
     const Fidelity fidelity = keepsShape ? Fidelity::Exact : Fidelity::EndsReshaped;
     if (spec.closed) {
         CurveSpec opened = part(spec, openedAt(spec.points, index), openedAt(spec.tangents, index));
+        opened.tensions = openedAt(spec.tensions, index);
         if (spec.kind == CurveKind::Natural) {
             clampAtCut(spec, curve, index, opened.start);
             opened.end = opened.start;
@@ -126,6 +134,8 @@ std::optional<SplitResult> splitInterpolatingAtPoint(const CurveSpec& spec, cons
         return std::nullopt;
     CurveSpec left = part(spec, slice(spec.points, 0, index), slice(spec.tangents, 0, index));
     CurveSpec right = part(spec, slice(spec.points, index, n - 1), slice(spec.tangents, index, n - 1));
+    left.tensions = slice(spec.tensions, 0, index);
+    right.tensions = slice(spec.tensions, index, n - 1);
     if (usesEndConditions(spec.kind)) {
         clampAtCut(spec, curve, index, left.end);
         right.start = left.end;
@@ -262,6 +272,25 @@ std::optional<CurveSpec> joined(const CurveSpec& first, const CurveSpec& second,
     if (first.kind == CurveKind::Hermite && !first.tangents.empty() && !second.tangents.empty()) {
         out.tangents.back() = 0.5 * (first.tangents.back() + second.tangents.front());
         out.tangents.insert(out.tangents.end(), second.tangents.begin() + 1, second.tangents.end());
+    }
+    if (first.kind == CurveKind::Hobby) {
+        // the joint is free (its two ends' directions would differ); the rest keep theirs
+        const auto perPoint = [](const auto& a, const auto& b, std::size_t na, std::size_t nb, auto fill) {
+            using T = typename std::decay_t<decltype(a)>::value_type;
+            std::vector<T> joint = a.empty() ? std::vector<T>(na, fill) : a;
+            const std::vector<T> tail = b.empty() ? std::vector<T>(nb, fill) : b;
+            joint.insert(joint.end(), tail.begin() + 1, tail.end());
+            return joint;
+        };
+        const std::size_t na = first.points.size(), nb = second.points.size();
+        if (!first.tangents.empty() || !second.tangents.empty()) {
+            out.tangents = perPoint(first.tangents, second.tangents, na, nb, Vec3::Zero());
+            out.tangents[na - 1] = Vec3::Zero();
+        }
+        if (!first.tensions.empty() || !second.tensions.empty()) {
+            out.tensions = perPoint(first.tensions, second.tensions, na, nb, 1.0);
+            out.tensions[na - 1] = 0.5 * (out.tensions[na - 1] + (second.tensions.empty() ? 1.0 : second.tensions.front()));
+        }
     }
     return out;
 }

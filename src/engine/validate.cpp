@@ -1,5 +1,7 @@
 #include "engine/validate.h"
 
+#include "engine/hobby.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -92,7 +94,7 @@ ChordRule chordRule(const CurveSpec& spec)
 {
     if (isGraphKind(spec.kind))
         return ChordRule::IncreasingX;
-    if (usesParameterization(spec.kind) && spec.parameterization != Parameterization::Uniform)
+    if (spec.kind == CurveKind::Hobby || (usesParameterization(spec.kind) && spec.parameterization != Parameterization::Uniform))
         return ChordRule::NonZero;
     return ChordRule::Any;
 }
@@ -132,6 +134,13 @@ std::optional<SpecError> checkChord(const CurveSpec& spec, int i)
     if (rule == ChordRule::IncreasingX)
         return pointError(j, "x must increase (x[" + to_string(i) + "] = " + formatNumber(a.x()) +
                                  ", x[" + to_string(j) + "] = " + formatNumber(b.x()) + ")");
+    if (spec.kind == CurveKind::Hobby) {  // its angles are measured along the chords
+        if (j == 0)
+            return pointError(i, "the last point coincides with the first (points[0]); a closed curve "
+                                 "joins them itself, so remove the duplicate");
+        return pointError(j, pointField(i) + " and " + pointField(j) + " coincide: a Hobby spline needs "
+                                 "a non-zero distance between neighbours (move one)");
+    }
     const std::string param(parameterizationName(spec.parameterization));
     if (j == 0)
         return pointError(i, "the last point coincides with the first (points[0]); a closed curve "
@@ -177,6 +186,42 @@ std::optional<SpecError> checkTangents(const CurveSpec& spec)
     return std::nullopt;
 }
 
+// A Hobby spline's counts (O(1)): tensions and directions are one a point, or none.
+std::optional<SpecError> checkHobbyShape(const CurveSpec& spec)
+{
+    const std::size_t n = spec.points.size();
+    if (!spec.tensions.empty() && spec.tensions.size() != n)
+        return SpecError{"tensions", -1, "a Hobby spline takes one tension per point (" + countText(int(n), "point") +
+                                             ") or none, got " + to_string(spec.tensions.size())};
+    if (!spec.tangents.empty() && spec.tangents.size() != n)
+        return SpecError{"directions", -1, "a Hobby spline takes one direction per point (" + countText(int(n), "point") +
+                                               ", [0, 0] where free) or none, got " + to_string(spec.tangents.size())};
+    if (!spec.closed)
+        for (const auto& [end, field] : {std::pair{&spec.start, "start.curl"}, std::pair{&spec.end, "end.curl"}})
+            if (!(end->curl >= 0.0 && end->curl <= maximumHobbyCurl))
+                return SpecError{field, -1, "must be between 0 and " + formatNumber(maximumHobbyCurl) + ", got " + formatNumber(end->curl)};
+    return std::nullopt;
+}
+
+// Each tension and direction of a Hobby spline (O(n)).
+std::optional<SpecError> checkHobbyValues(const CurveSpec& spec)
+{
+    for (std::size_t i = 0; i < spec.tensions.size(); ++i)
+        if (!(spec.tensions[i] >= minimumHobbyTension && spec.tensions[i] <= maximumHobbyTension))
+            return SpecError{"tensions[" + to_string(i) + "]", int(i),
+                             "must be between " + formatNumber(minimumHobbyTension) + " and " + formatNumber(maximumHobbyTension) +
+                                 ", got " + formatNumber(spec.tensions[i])};
+    for (std::size_t i = 0; i < spec.tangents.size(); ++i) {
+        const Vec3& m = spec.tangents[i];
+        const std::string field = "directions[" + to_string(i) + "]";
+        if (!isFinite(m))
+            return SpecError{field, int(i), nonFiniteMessage(m)};
+        if (m.z() != 0.0)
+            return SpecError{field, int(i), "z must be 0 in a 2-D curve, got " + formatNumber(m.z())};
+    }
+    return std::nullopt;
+}
+
 std::optional<SpecError> checkShape(const CurveSpec& spec)
 {
     if (spec.dimension != 2 && spec.dimension != 3)
@@ -185,6 +230,8 @@ std::optional<SpecError> checkShape(const CurveSpec& spec)
         return SpecError{"closed", -1, withArticle(spec.kind) + " is a graph y(x) and cannot be closed"};
     if (isGraphKind(spec.kind) && spec.dimension != 2)
         return SpecError{"dimension", -1, withArticle(spec.kind) + " is a graph y(x) in the plane and cannot be 3-D"};
+    if (isPlanarKind(spec.kind) && spec.dimension != 2)
+        return SpecError{"dimension", -1, withArticle(spec.kind) + " is made in the plane (its angles turn about one axis) and cannot be 3-D"};
     if (spec.kind == CurveKind::Cardinal && !(spec.tension >= -1.0 && spec.tension <= 1.0))
         return SpecError{"tension", -1, "must be between -1 and 1, got " + formatNumber(spec.tension)};
     return std::nullopt;
@@ -228,6 +275,9 @@ std::optional<SpecError> validateShape(const CurveSpec& spec)
         return e;
     if (spec.kind == CurveKind::Hermite && spec.tangents.size() != spec.points.size())
         return checkTangents(spec);
+    if (spec.kind == CurveKind::Hobby)
+        if (auto e = checkHobbyShape(spec))
+            return e;
     if (usesEndConditions(spec.kind) && !spec.closed) {
         if (auto e = checkEnd(spec.start, spec.kind, spec.dimension, "start"))
             return e;
@@ -258,7 +308,11 @@ std::optional<SpecError> validate(const CurveSpec& spec)
     if (spec.kind == CurveKind::Hermite)
         if (auto e = checkTangents(spec))
             return e;
-    return validateShape(spec);
+    if (auto e = validateShape(spec))
+        return e;
+    if (spec.kind == CurveKind::Hobby)
+        return checkHobbyValues(spec);
+    return std::nullopt;
 }
 
 }  // namespace curves::engine

@@ -335,13 +335,29 @@ private:
         return out;
     }
 
+    std::vector<double> numbers()
+    {
+        std::vector<double> out;
+        m_in.expect('[');
+        if (m_in.accept(']'))
+            return out;
+        do
+            out.push_back(model::canonical(m_in.number()));
+        while (m_in.accept(','));
+        m_in.expect(']');
+        return out;
+    }
+
     engine::EndCondition endCondition(engine::CurveKind kind, int& dimension)
     {
-        static constexpr std::string_view keys[] = {"condition", "slope"};
+        static constexpr std::string_view keys[] = {"condition", "slope", "curl"};
         engine::EndCondition e;
         unsigned seen = 0;
         m_in.members([&](std::string_view key) {
-            if (claim(key, keys, seen) == 0) {
+            const std::size_t k = claim(key, keys, seen);
+            if (k == 2) {
+                e.curl = model::canonical(m_in.number());
+            } else if (k == 0) {
                 const QString c = m_in.string();
                 if (c == QLatin1String("clamped"))
                     e.type = engine::EndCondition::Type::Clamped;
@@ -396,9 +412,12 @@ private:
 
     model::CurveData curve(int row)
     {
-        enum Key { Name, Kind, Closed, Dimension, Parameterization, Tension, Start, End, Points, Tangents, Nodes, Style, Visible, Locked };
-        static constexpr std::string_view keys[] = {"name", "kind", "closed", "dimension", "parameterization", "tension", "start",
-                                                    "end", "points", "tangents", "nodes", "style", "visible", "locked"};
+        enum Key { Name, Kind, Closed, Dimension, Parameterization, Tension, Start, End, Points, Tangents, Directions, Tensions, Nodes,
+                   Style, Visible, Locked };
+        static constexpr std::string_view keys[] = {"name", "kind", "closed", "dimension", "parameterization", "tension",
+                                                    "start", "end", "points", "tangents", "directions", "tensions",
+                                                    "nodes", "style", "visible", "locked"};
+        std::vector<Vec3> tangents, directions;  // the kind, perhaps read later, says which it keeps
         model::CurveData c;
         engine::CurveSpec& spec = c.spec;
         int dimension = 0, declared = 0;
@@ -439,7 +458,9 @@ private:
                 m_in.skipValue(Parser::curveDepth);
                 break;
             case Points: spec.points = vectors(dimension); break;
-            case Tangents: spec.tangents = vectors(dimension); break;
+            case Tangents: tangents = vectors(dimension); break;
+            case Directions: directions = vectors(dimension); break;
+            case Tensions: spec.tensions = numbers(); break;
             case Style: c.style = style(); break;
             case Visible: c.visible = m_in.boolean(); break;
             default: c.locked = m_in.boolean(); break;
@@ -447,6 +468,7 @@ private:
         });
         if (!(seen & (1u << Kind)) || !(seen & (1u << Points)))
             bail();
+        spec.tangents = std::move(engine::takesGivenDirections(spec.kind) ? directions : tangents);
         const char* after = m_in.position();
         for (int k = 0; k < 2; ++k) {
             if (deferred[k]) {

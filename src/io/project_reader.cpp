@@ -207,8 +207,10 @@ private:
         if (!v.isObject())
             throw Failure{path, tr("expected an object like {\"condition\": \"natural\"}, got %1").arg(describe(v))};
         const QJsonObject o = v.toObject();
-        checkKeys(o, path, {"condition", "slope"});
+        checkKeys(o, path, {"condition", "slope", "curl"});
         engine::EndCondition e;
+        if (o.contains(QStringLiteral("curl")))
+            e.curl = model::canonical(number(o.value(QStringLiteral("curl")), member(path, QStringLiteral("curl"))));
         const QJsonValue c = o.value(QStringLiteral("condition"));
         if (c.toString() == QStringLiteral("clamped"))
             e.type = engine::EndCondition::Type::Clamped;
@@ -227,6 +229,18 @@ private:
         else
             e.derivative = vector(slope, member(path, QStringLiteral("slope")), dimension);
         return e;
+    }
+
+    static std::vector<double> numbers(const QJsonValue& v, const QString& path)
+    {
+        if (!v.isArray())
+            throw Failure{path, tr("expected a list of numbers, got %1").arg(describe(v))};
+        const QJsonArray a = v.toArray();
+        std::vector<double> out;
+        out.reserve(std::size_t(a.size()));
+        for (qsizetype i = 0; i < a.size(); ++i)
+            out.push_back(model::canonical(number(a.at(i), index(path, i))));
+        return out;
     }
 
     model::CurveStyle style(const QJsonValue& v, const QString& path)
@@ -256,7 +270,7 @@ private:
             throw Failure{path, tr("expected a curve object, got %1").arg(describe(v))};
         const QJsonObject o = v.toObject();
         checkKeys(o, path, {"name", "kind", "closed", "dimension", "parameterization", "tension", "start", "end",
-                            "points", "tangents", "nodes", "style", "visible", "locked"});
+                            "points", "tangents", "directions", "tensions", "nodes", "style", "visible", "locked"});
         model::CurveData c;
         auto field = [&](const char* key) { return member(path, QLatin1String(key)); };
         auto has = [&](const char* key) { return o.contains(QLatin1String(key)); };
@@ -277,8 +291,16 @@ private:
             dimension = int(d);
         }
         spec.points = vectors(get("points"), field("points"), dimension);
-        if (has("tangents"))
-            spec.tangents = vectors(get("tangents"), field("tangents"), dimension);
+        // a Hobby spline's tangents are directions (zero where free); each kind reads its own key
+        const char* tangentKey = engine::takesGivenDirections(spec.kind) ? "directions" : "tangents";
+        for (const char* key : {"tangents", "directions"})
+            if (has(key)) {
+                std::vector<Vec3> read = vectors(get(key), field(key), dimension);
+                if (std::string_view(key) == tangentKey)
+                    spec.tangents = std::move(read);
+            }
+        if (has("tensions"))
+            spec.tensions = numbers(get("tensions"), field("tensions"));
         if (has("start"))
             spec.start = endCondition(get("start"), field("start"), spec.kind, dimension);
         if (has("end"))

@@ -113,6 +113,10 @@ void endCondition(ChunkedText& out, const engine::EndCondition& e, engine::Curve
         out.append(", \"slope\": ");
         vector(out, e.derivative, dimension);
     }
+    if (kind == engine::CurveKind::Hobby || e.curl != 1.0) {
+        out.append(", \"curl\": ");
+        out.number(e.curl);
+    }
     out.append('}');
 }
 
@@ -161,8 +165,19 @@ void curve(ChunkedText& out, const model::CurveData& c)
     vectorList(out, s.points, s.dimension);
     next();
     if (!s.tangents.empty()) {
-        key("tangents");
+        key(engine::takesGivenDirections(s.kind) ? "directions" : "tangents");
         vectorList(out, s.tangents, s.dimension);
+        next();
+    }
+    if (!s.tensions.empty()) {
+        key("tensions");
+        out.append('[');
+        for (std::size_t k = 0; k < s.tensions.size(); ++k) {
+            if (k > 0)
+                out.append(", ");
+            out.number(s.tensions[k]);
+        }
+        out.append(']');
         next();
     }
     if (s.kind == engine::CurveKind::Bezier && !s.nodes.empty()) {

@@ -1,6 +1,7 @@
 #include "model/document.h"
 
 #include "engine/bezier_nodes.h"
+#include "engine/hobby.h"
 
 #include <QtGlobal>
 
@@ -33,9 +34,27 @@ CurveChanges specChanges(const engine::CurveSpec& a, const engine::CurveSpec& b)
         c |= CurveChange::EndConditions;
     if (a.points != b.points || a.tangents != b.tangents)
         c |= CurveChange::Points;
+    if (a.tensions != b.tensions)
+        c |= CurveChange::Tension;
     if (a.nodes != b.nodes)
         c |= CurveChange::Nodes;
     return c;
+}
+
+// A Hobby spline's tensions for `count` points inserted at `index`: the run's, or 1 (only kept
+// when some point has another).
+void insertTensions(engine::CurveSpec& spec, int index, int count, const std::vector<double>& tensions)
+{
+    const bool given = tensions.size() == std::size_t(count);
+    if (spec.tensions.empty() && !(given && std::any_of(tensions.begin(), tensions.end(), [](double t) { return t != engine::defaultHobbyTension; })))
+        return;
+    if (spec.tensions.empty())
+        spec.tensions.assign(spec.points.size() - std::size_t(count), engine::defaultHobbyTension);
+    const auto at = spec.tensions.begin() + std::min<int>(index, int(spec.tensions.size()));
+    if (given)
+        spec.tensions.insert(at, tensions.begin(), tensions.end());
+    else
+        spec.tensions.insert(at, std::size_t(count), engine::defaultHobbyTension);
 }
 
 }  // namespace
@@ -247,7 +266,11 @@ void Document::insertPoints(CurveId id, std::span<const PointRun> runs)
             auto m = spec.tangents.insert(spec.tangents.begin() + t, run.tangents.begin(), run.tangents.end());
             for (std::size_t k = 0; k < run.tangents.size(); ++k, ++m)
                 *m = canonical(*m);
+        } else if (engine::takesGivenDirections(spec.kind) && !spec.tangents.empty()) {
+            spec.tangents.insert(spec.tangents.begin() + std::min<int>(run.index, int(spec.tangents.size())), std::size_t(count),
+                                 engine::Vec3::Zero());  // free
         }
+        insertTensions(spec, run.index, count, run.tensions);
         engine::insertNodes(spec, run.index, count, run.nodes);
         if (notify)
             emit pointsInserted(id, run.index, count);
@@ -273,6 +296,9 @@ void Document::removePoints(CurveId id, std::span<const PointRun> runs)
         const int t = std::min<int>(run->index, int(spec.tangents.size()));
         const int tEnd = std::min<int>(run->index + count, int(spec.tangents.size()));
         spec.tangents.erase(spec.tangents.begin() + t, spec.tangents.begin() + tEnd);
+        const int s = std::min<int>(run->index, int(spec.tensions.size()));
+        const int sEnd = std::min<int>(run->index + count, int(spec.tensions.size()));
+        spec.tensions.erase(spec.tensions.begin() + s, spec.tensions.begin() + sEnd);
         if (notify)
             emit pointsRemoved(id, run->index, count);
     }

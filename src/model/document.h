@@ -33,12 +33,14 @@ enum class CurveChange : unsigned {
 };
 Q_DECLARE_FLAGS(CurveChanges, CurveChange)
 
-// A contiguous run of points (and their Hermite tangents, or the node types of the Bézier anchors
-// among them) starting at `index`.
+// A contiguous run of points (and their Hermite tangents or Hobby directions, the node types of
+// the Bézier anchors among them, their Hobby tensions) starting at `index`. Where a Hobby spline
+// keeps directions or tensions and the run brings none, its points come in free, at tension 1.
 struct PointRun {
     int index = 0;
     std::vector<engine::Vec3> points, tangents;
     std::vector<engine::NodeType> nodes;
+    std::vector<double> tensions;
     friend bool operator==(const PointRun&, const PointRun&) = default;
 };
 

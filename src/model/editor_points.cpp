@@ -141,7 +141,7 @@ bool Editor::appendPoint(CurveId id, const Vec3& p)
     const engine::CurveSpec& spec = c->spec;
     const int n = static_cast<int>(spec.points.size());
     const Vec3 point = spec.dimension == 2 ? Vec3(p.x(), p.y(), 0.0) : p;
-    PointRun run{n, {point}, {}, {}};
+    PointRun run{n, {point}, {}, {}, {}};
     if (spec.kind == CurveKind::Bezier && n > 0) {
         // a new anchor with straight controls; a closed curve gets it before its closing segment
         const int anchor = spec.closed ? n - 3 : n - 1;
@@ -166,7 +166,7 @@ bool Editor::insertPoint(CurveId id, int index, const Vec3& p)
     const engine::CurveSpec& spec = c->spec;
     index = std::clamp(index, 0, static_cast<int>(spec.points.size()));
     const Vec3 point = spec.dimension == 2 ? Vec3(p.x(), p.y(), 0.0) : p;
-    PointRun run{index, {point}, {}, {}};
+    PointRun run{index, {point}, {}, {}, {}};
     if (spec.kind == CurveKind::Hermite)
         run.tangents = {neighbourTangent(spec, index)};
     m_document.undoStack().push(new InsertPointsCommand(m_document, id, {run}, tr("Insert point %1").arg(index)));
@@ -182,7 +182,7 @@ std::optional<int> Editor::insertPointOnCurve(CurveId id, int segment, double t)
     const engine::PointInsertion insertion = engine::insertedOnCurve(c->spec, *curve, segment, t);
     const QString text = tr("Insert point on %1").arg(c->name);
     if (c->spec.kind != CurveKind::Bezier) {
-        PointRun run{insertion.index, {insertion.spec.points[static_cast<std::size_t>(insertion.index)]}, {}, {}};
+        PointRun run{insertion.index, {insertion.spec.points[static_cast<std::size_t>(insertion.index)]}, {}, {}, {}};
         if (c->spec.kind == CurveKind::Hermite)
             run.tangents = {insertion.spec.tangents[static_cast<std::size_t>(insertion.index)]};
         m_document.undoStack().push(new InsertPointsCommand(m_document, id, {run}, text));
@@ -199,7 +199,7 @@ std::optional<int> Editor::insertPointOnCurve(CurveId id, int segment, double t)
                                                       moved, text));
     // the new anchor is smooth: de Casteljau's handles are collinear
     PointRun run{base + 2, {insertion.spec.points.begin() + base + 2, insertion.spec.points.begin() + base + 5}, {},
-                 {engine::NodeType::Smooth}};
+                 {engine::NodeType::Smooth}, {}};
     m_document.undoStack().push(new InsertPointsCommand(m_document, id, {run}, text));
     return insertion.index;
 }

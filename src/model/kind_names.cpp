@@ -16,6 +16,7 @@ QString kindDisplayName(engine::CurveKind kind)
     case CurveKind::Cardinal: return QCoreApplication::translate("Curves", "Cardinal");
     case CurveKind::Bezier: return QCoreApplication::translate("Curves", "Bézier");
     case CurveKind::BSpline: return QCoreApplication::translate("Curves", "B-spline");
+    case CurveKind::Hobby: return QCoreApplication::translate("Curves", "Hobby");
     }
     return {};
 }

@@ -17,6 +17,7 @@ QColor ghostColor(engine::CurveKind kind)
     case engine::CurveKind::Natural: return {148, 103, 189};
     case engine::CurveKind::CatmullRom: return {255, 127, 14};
     case engine::CurveKind::Cardinal: return {23, 160, 180};
+    case engine::CurveKind::Hobby: return {44, 160, 44};
     default: return {200, 40, 40};
     }
 }

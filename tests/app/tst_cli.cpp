@@ -60,7 +60,7 @@ model::Project everyKind()
                 continue;
             const int n = kind == CurveKind::Bezier ? (closed ? 9 : 10) : 7;
             add(kind, closed, 2, n);
-            if (!engine::isGraphKind(kind))
+            if (!engine::isPlanarKind(kind))
                 add(kind, closed, 3, n);
         }
     return p;

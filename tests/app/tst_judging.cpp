@@ -129,7 +129,8 @@ private slots:
         QStringList labels;
         for (const auto& g : ghosts.ghosts())
             labels << g.label;
-        QCOMPARE(labels, (QStringList{QStringLiteral("natural, centripetal"), QStringLiteral("cardinal, tension 0.5"), QStringLiteral("polynomial")}));
+        QCOMPARE(labels, (QStringList{QStringLiteral("natural, centripetal"), QStringLiteral("cardinal, tension 0.5"), QStringLiteral("Hobby"),
+                                       QStringLiteral("polynomial")}));
         // the ghosts pass through the moved point
         w->editor().setPointCoordinates(id, 1, Vec3(10, 40, 0));
         const QPointF moved = w->scene()->projection().toScene(Vec3(10, 40, 0));

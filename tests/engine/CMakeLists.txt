@@ -22,6 +22,7 @@ foreach(test
         tst_nurbs
         tst_fit
         tst_bezier_nodes
-        tst_piece_source)
+        tst_piece_source
+        tst_hobby)
     curves_add_test(${test} SOURCES ${test}.cpp LIBS curves::engine)
 endforeach()

@@ -60,7 +60,7 @@ inline CurveSpec randomSpec(std::mt19937_64& rng, CurveKind kind, bool closed, i
     CurveSpec spec;
     spec.kind = kind;
     spec.closed = closed && !engine::isGraphKind(kind);
-    spec.dimension = engine::isGraphKind(kind) ? 2 : dimension;
+    spec.dimension = engine::isPlanarKind(kind) ? 2 : dimension;
     if (kind == CurveKind::Bezier)
         n = spec.closed ? std::max(3, n - n % 3) : std::max(4, n - (n - 1) % 3);
     n = std::max(n, engine::minimumPoints(kind, spec.closed));
