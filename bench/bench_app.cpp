@@ -261,6 +261,7 @@ BENCHMARK_CAPTURE(BM_DragStep, function, BenchKind::Function)->Name("drag_step/f
 BENCHMARK_CAPTURE(BM_DragStep, catmull_rom, BenchKind::CatmullRom)->Name("drag_step/catmull-rom")->Apply(sizes);
 BENCHMARK_CAPTURE(BM_DragStep, bezier, BenchKind::Bezier)->Name("drag_step/bezier")->Apply(sizes);
 BENCHMARK_CAPTURE(BM_DragStep, bspline, BenchKind::BSpline)->Name("drag_step/bspline")->Apply(sizes);
+BENCHMARK_CAPTURE(BM_DragStep, hobby, BenchKind::Hobby)->Name("drag_step/hobby")->Apply(sizes);
 BENCHMARK(BM_DragStepManyCurvesZoomed)->Name("drag_step/many-curves-zoomed")->Apply(curveCounts);
 BENCHMARK(BM_DragStepManyCurves)->Name("drag_step/many-curves")->Apply(curveCounts);
 BENCHMARK(BM_DragStepLoneCurve)->Name("drag_step/lone-curve")->Apply(curveCounts);

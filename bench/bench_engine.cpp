@@ -37,6 +37,27 @@ void naturalSolve(benchmark::State& state, bool closed)
 void BM_NaturalOpenSolve(benchmark::State& state) { naturalSolve(state, false); }
 void BM_NaturalClosedSolve(benchmark::State& state) { naturalSolve(state, true); }
 
+// Hobby's spline through the same points, closed or open, rebuilt as a drag rebuilds it (whole:
+// hobby.h), to be set beside the natural spline's solve.
+void hobbySolve(benchmark::State& state, bool closed)
+{
+    engine::CurveSpec spec = naturalSpec(int(state.range(0)), closed);
+    spec.kind = engine::CurveKind::Hobby;
+    spec.dimension = 2;
+    for (engine::Vec3& p : spec.points)
+        p.z() = 0.0;
+    PiecewiseCurve curve = built(spec);
+    const int last = int(spec.points.size()) - 1;
+    for (auto _ : state) {
+        curve = std::get<PiecewiseCurve>(PiecewiseCurve::rebuild(std::move(curve), spec, last / 2, last / 2).curve);
+        benchmark::DoNotOptimize(curve.bezier().data());
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+void BM_HobbyOpenSolve(benchmark::State& state) { hobbySolve(state, false); }
+void BM_HobbyClosedSolve(benchmark::State& state) { hobbySolve(state, true); }
+
 // Sampling along the curve, as painting and --sample do: samplesPerSegment values per segment.
 void BM_Eval(benchmark::State& state)
 {
@@ -83,6 +104,8 @@ void sizes(benchmark::internal::Benchmark* b)
 
 BENCHMARK(BM_NaturalOpenSolve)->Name("natural_open_solve/engine")->Apply(sizes);
 BENCHMARK(BM_NaturalClosedSolve)->Name("natural_closed_solve/engine")->Apply(sizes);
+BENCHMARK(BM_HobbyOpenSolve)->Name("hobby_solve/open")->Apply(sizes);
+BENCHMARK(BM_HobbyClosedSolve)->Name("hobby_solve/closed")->Apply(sizes);
 BENCHMARK(BM_Eval)->Name("eval/engine")->Apply(sizes);
 BENCHMARK(BM_Bezier)->Name("bezier/engine")->Apply(sizes);
 BENCHMARK(BM_Flatten)->Name("flatten/engine")->Apply(sizes);

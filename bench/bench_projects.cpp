@@ -23,6 +23,7 @@ const char* benchKindName(BenchKind kind)
     case BenchKind::CatmullRom: return "catmull-rom";
     case BenchKind::Bezier: return "bezier";
     case BenchKind::BSpline: return "bspline";
+    case BenchKind::Hobby: return "hobby";
     }
     return "";
 }
@@ -61,6 +62,13 @@ model::Project oneCurveProject(BenchKind kind, int n)
         spec.kind = engine::CurveKind::BSpline;
         spec.parameterization = engine::Parameterization::Uniform;
         spec.points = smoothPath(n);
+        break;
+    case BenchKind::Hobby:  // planar: the path's z dropped
+        spec.kind = engine::CurveKind::Hobby;
+        spec.parameterization = engine::Parameterization::Uniform;
+        spec.points = smoothPath(n);
+        for (engine::Vec3& p : spec.points)
+            p.z() = 0.0;
         break;
     }
     model::Project project;

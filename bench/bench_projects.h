@@ -9,7 +9,7 @@
 namespace curves::bench {
 
 // The kinds drag_step measures, as named in the benchmark ("natural-closed" is the closed natural).
-enum class BenchKind { NaturalOpen, NaturalClosed, Function, CatmullRom, Bezier, BSpline };
+enum class BenchKind { NaturalOpen, NaturalClosed, Function, CatmullRom, Bezier, BSpline, Hobby };
 [[nodiscard]] const char* benchKindName(BenchKind kind);
 
 // One curve of about n points (a Bézier curve's count rounded to 3k + 1).

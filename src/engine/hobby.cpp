@@ -23,6 +23,17 @@ double wrapped(double a)
     return a <= -pi ? a + 2.0 * pi : a;
 }
 
+// Hobby's velocity from the sines and cosines of θ and φ (each segment needs them for its
+// handles' directions too).
+double hobbyVelocityOf(double st, double ct, double sf, double cf, double tension) noexcept
+{
+    constexpr double maximum = 4.0;
+    static const double sqrt5 = std::sqrt(5.0);
+    const double num = 2.0 + std::numbers::sqrt2 * (st - sf / 16.0) * (sf - st / 16.0) * (ct - cf);
+    const double denom = 3.0 * tension * (1.0 + 0.5 * (sqrt5 - 1.0) * ct + 0.5 * (3.0 - sqrt5) * cf);
+    return denom <= 0.0 || num >= maximum * denom ? maximum : num / denom;
+}
+
 // The bends at the ends of one segment as linear forms in its θ (start) and φ (end).
 struct Bends {
     double startTheta, startPhi;  // κ⁺ = startTheta θ + startPhi φ
@@ -68,15 +79,15 @@ Geometry geometryOf(const CurveSpec& spec)
     const std::size_t segments = g.segments();
     g.chord.resize(segments);
     g.psi.assign(g.n, 0.0);
-    std::vector<double> heading(segments);
     for (std::size_t k = 0; k < segments; ++k) {
         const Vec3 d = spec.points[g.next(k)] - spec.points[k];
         g.chord[k] = std::hypot(d.x(), d.y());
-        heading[k] = angleOf(d);
     }
     for (std::size_t k = 0; k < g.n; ++k)
-        if (g.closed || (k > 0 && k + 1 < g.n))
-            g.psi[k] = wrapped(heading[k] - heading[g.previous(k)]);
+        if (g.closed || (k > 0 && k + 1 < g.n)) {  // the turn from the chord before to the chord after
+            const Vec3 a = spec.points[k] - spec.points[g.previous(k)], b = spec.points[g.next(k)] - spec.points[k];
+            g.psi[k] = std::atan2(a.x() * b.y() - a.y() * b.x(), a.x() * b.x() + a.y() * b.y());
+        }
     return g;
 }
 
@@ -150,47 +161,63 @@ double hobbyTension(const CurveSpec& spec, std::size_t k) noexcept
 
 double hobbyVelocity(double theta, double phi, double tension) noexcept
 {
-    constexpr double maximum = 4.0;
-    const double st = std::sin(theta), ct = std::cos(theta), sf = std::sin(phi), cf = std::cos(phi);
-    const double num = 2.0 + std::numbers::sqrt2 * (st - sf / 16.0) * (sf - st / 16.0) * (ct - cf);
-    const double sqrt5 = std::sqrt(5.0);
-    const double denom = 3.0 * tension * (1.0 + 0.5 * (sqrt5 - 1.0) * ct + 0.5 * (3.0 - sqrt5) * cf);
-    return denom <= 0.0 || num >= maximum * denom ? maximum : num / denom;
+    return hobbyVelocityOf(std::sin(theta), std::cos(theta), std::sin(phi), std::cos(phi), tension);
 }
+
+namespace {
+
+// θ_k of every point (empty when a value overflows), and the rows if asked for.
+std::vector<double> anglesOf(const CurveSpec& spec, const Geometry& g, std::vector<HobbyRow>* keptRows)
+{
+    const std::size_t n = g.n;
+    // one segment between two curls: both rows say θ_0 + θ_1 = 0 at a curl of 1 (any symmetric
+    // arc), so, as MetaPost does, the segment is straight
+    const bool straight = !g.closed && n == 2 && !givenAt(spec, 0) && !givenAt(spec, 1);
+    const auto row = [&](std::size_t k) {
+        HobbyRow r = rowAt(spec, g, k);
+        if (straight)
+            r = {r.condition, 0.0, 1.0, 0.0, 0.0};
+        if (keptRows)
+            keptRows->push_back(r);
+        return TridiagonalRow{r.sub, r.diag, r.sup, Vec3(r.rhs, 0.0, 0.0)};
+    };
+    VectorWorkspace work(n);
+    std::vector<double> theta(n);
+    if (g.closed) {
+        const double f = solveCyclicTridiagonalIn(n, row, work).x();
+        for (std::size_t k = 0; k < n; ++k)
+            theta[k] = work.x(k).x() - work.z(k) * f;
+    } else {
+        solveTridiagonalIn(n, row, work);
+        for (std::size_t k = 0; k < n; ++k)
+            theta[k] = work.x(k).x();
+    }
+    if (!std::all_of(theta.begin(), theta.end(), [](double t) { return std::isfinite(t); }))
+        return {};
+    return theta;
+}
+
+// φ_k of every point from the θ (0 where no segment arrives).
+double phiAt(const CurveSpec& spec, const Geometry& g, const std::vector<double>& theta, std::size_t k)
+{
+    if (!(g.closed || k > 0))
+        return 0.0;
+    return givenAt(spec, k) ? givenPhi(spec, g, k) : -g.psi[k] - theta[k];
+}
+
+}  // namespace
 
 HobbySolution solveHobby(const CurveSpec& spec)
 {
     const Geometry g = geometryOf(spec);
     HobbySolution s;
-    const std::size_t n = g.n;
-    s.rows.reserve(n);
-    for (std::size_t k = 0; k < n; ++k)
-        s.rows.push_back(rowAt(spec, g, k));
-    // one segment between two curls: both rows say θ_0 + θ_1 = 0 at a curl of 1 (any symmetric
-    // arc), so, as MetaPost does, the segment is straight
-    if (!g.closed && n == 2 && !givenAt(spec, 0) && !givenAt(spec, 1))
-        for (HobbyRow& r : s.rows)
-            r = {r.condition, 0.0, 1.0, 0.0, 0.0};
-    VectorWorkspace work(n);
-    const auto row = [&](std::size_t k) {
-        const HobbyRow& r = s.rows[k];
-        return TridiagonalRow{r.sub, r.diag, r.sup, Vec3(r.rhs, 0.0, 0.0)};
-    };
-    s.theta.resize(n);
-    if (g.closed) {
-        const Vec3 f = solveCyclicTridiagonalIn(n, row, work);
-        for (std::size_t k = 0; k < n; ++k)
-            s.theta[k] = work.x(k).x() - work.z(k) * f.x();
-    } else {
-        solveTridiagonalIn(n, row, work);
-        for (std::size_t k = 0; k < n; ++k)
-            s.theta[k] = work.x(k).x();
-    }
-    if (!std::all_of(s.theta.begin(), s.theta.end(), [](double t) { return std::isfinite(t); }))
+    s.rows.reserve(g.n);
+    s.theta = anglesOf(spec, g, &s.rows);
+    if (s.theta.empty())
         return {};
-    s.phi.resize(n);
-    for (std::size_t k = 0; k < n; ++k)
-        s.phi[k] = !(g.closed || k > 0) ? 0.0 : givenAt(spec, k) ? givenPhi(spec, g, k) : -g.psi[k] - s.theta[k];
+    s.phi.resize(g.n);
+    for (std::size_t k = 0; k < g.n; ++k)
+        s.phi[k] = phiAt(spec, g, s.theta, k);
     s.chord = g.chord;
     s.psi = g.psi;
     return s;
@@ -198,25 +225,25 @@ HobbySolution solveHobby(const CurveSpec& spec)
 
 std::vector<CubicBezier> hobbySegments(const CurveSpec& spec, std::vector<CubicBezier> storage)
 {
-    const HobbySolution s = solveHobby(spec);
+    const Geometry g = geometryOf(spec);
+    const std::vector<double> theta = anglesOf(spec, g, nullptr);
     storage.clear();
-    if (s.theta.empty())
+    if (theta.empty())
         return storage;
-    const std::size_t n = spec.points.size(), segments = spec.closed ? n : n - 1;
+    const std::size_t segments = g.segments();
     storage.resize(segments);
     for (std::size_t k = 0; k < segments; ++k) {
-        const std::size_t next = k + 1 == n ? 0 : k + 1;
+        const std::size_t next = g.next(k);
         const Vec3& a = spec.points[k];
         const Vec3& b = spec.points[next];
         const Vec3 d = b - a;
-        const double theta = s.theta[k], phi = s.phi[next];
-        const auto rotated = [&d](double angle) {
-            const double c = std::cos(angle), sn = std::sin(angle);
-            return Vec3(c * d.x() - sn * d.y(), sn * d.x() + c * d.y(), 0.0);
-        };
-        const double out = hobbyVelocity(theta, phi, hobbyTension(spec, k));
-        const double in = hobbyVelocity(phi, theta, hobbyTension(spec, next));
-        storage[k] = {a, a + out * rotated(theta), b - in * rotated(-phi), b};
+        const double t = theta[k], f = phiAt(spec, g, theta, next);
+        const double st = std::sin(t), ct = std::cos(t), sf = std::sin(f), cf = std::cos(f);
+        const double out = hobbyVelocityOf(st, ct, sf, cf, hobbyTension(spec, k));
+        const double in = hobbyVelocityOf(sf, cf, st, ct, hobbyTension(spec, next));
+        const Vec3 leaving(ct * d.x() - st * d.y(), st * d.x() + ct * d.y(), 0.0);   // d turned by θ
+        const Vec3 arriving(cf * d.x() + sf * d.y(), -sf * d.x() + cf * d.y(), 0.0);  // d turned by -φ
+        storage[k] = {a, a + out * leaving, b - in * arriving, b};
     }
     if (!std::all_of(storage.begin(), storage.end(), [](const CubicBezier& z) { return z.allFinite(); }))
         storage.clear();

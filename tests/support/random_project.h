@@ -1,6 +1,7 @@
 #pragma once
-// A random document for round-trip tests: 14 curves of every kind, 2-D or 3-D, awkward names
-// (quotes, tabs, emoji, a lone surrogate), coordinates over 24 orders of magnitude.
+// A random document for round-trip tests: two curves of every kind, 2-D or 3-D, awkward names
+// (quotes, tabs, emoji, a lone surrogate), coordinates over 24 orders of magnitude, Hobby
+// tensions, directions and curls.
 
 #include "engine/bezier_nodes.h"
 #include "model/project.h"
@@ -23,11 +24,12 @@ inline model::Project randomProject(std::mt19937_64& rng, int dimension)
     const QString names[] = {QStringLiteral("Plain"), QStringLiteral("With \"quotes\" and \\ back\\slash"),
                              QStringLiteral("Ünïcödé → ∂x/∂u"), QStringLiteral("tab\there"), QStringLiteral(""),
                              QStringLiteral("leaf 🍃 葉 ورقة 𝒞"), QString(QChar(0xd83c)) + QStringLiteral(" lone")};
-    for (int i = 0; i < 14; ++i) {
+    constexpr int kinds = int(std::size(engine::allCurveKinds));
+    for (int i = 0; i < 2 * kinds; ++i) {
         model::CurveData c;
         c.name = names[i % 7];
-        c.spec.kind = engine::allCurveKinds[i % 8];
-        c.spec.dimension = engine::isGraphKind(c.spec.kind) ? 2 : dimension;
+        c.spec.kind = engine::allCurveKinds[i % kinds];
+        c.spec.dimension = engine::isPlanarKind(c.spec.kind) ? 2 : dimension;
         const int dim = c.spec.dimension;
         const int n = 1 + int(rng() % 9);
         for (int k = 0; k < n; ++k) {
@@ -39,6 +41,12 @@ inline model::Project randomProject(std::mt19937_64& rng, int dimension)
         if (c.spec.kind == engine::CurveKind::Hermite)
             for (int k = 0; k < n; ++k)
                 c.spec.tangents.push_back(model::canonical(dim == 2 ? engine::Vec3(coordinate(), coordinate(), 0) : vec()));
+        if (c.spec.kind == engine::CurveKind::Hobby) {  // some points free, some directed; tensions from 3/4 up
+            for (int k = 0; k < n; ++k) {
+                c.spec.tangents.push_back(rng() % 2 ? engine::Vec3::Zero() : model::canonical(engine::Vec3(coordinate(), coordinate(), 0)));
+                c.spec.tensions.push_back(model::canonical(0.75 + std::abs(u(rng)) * 3));
+            }
+        }
         c.spec.closed = !engine::isGraphKind(c.spec.kind) && rng() % 2;
         if (c.spec.kind == engine::CurveKind::Bezier) {  // node types, in the document's spelling
             for (int a = 0; a < engine::anchorCount(c.spec); ++a)
@@ -56,6 +64,8 @@ inline model::Project randomProject(std::mt19937_64& rng, int dimension)
                 d.z() = 0;
             c.spec.start = {engine::EndCondition::Type::Clamped, model::canonical(d), 0.0};
         }
+        c.spec.start.curl = model::canonical(std::abs(u(rng)) * 5);  // any kind keeps it
+        c.spec.end.curl = i % 3 == 0 ? 1.0 : model::canonical(std::abs(u(rng)));
         c.style.color = QColor::fromRgb(int(rng() % 256), int(rng() % 256), int(rng() % 256));
         c.style.width = 0.01 + std::abs(u(rng));
         c.visible = rng() % 2;
