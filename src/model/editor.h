@@ -58,6 +58,8 @@ public:
     bool setClosed(CurveId id, bool closed);
     bool setParameterization(CurveId id, engine::Parameterization p);
     bool setTension(CurveId id, double tension, quint64 gesture = 0);
+    // A Hobby spline's tension at `points` (every point when empty), in [3/4, 10^4].
+    bool setPointTensions(CurveId id, const std::vector<int>& points, double tension, quint64 gesture = 0);
     bool setEndCondition(CurveId id, bool atEnd, const engine::EndCondition& condition);
     bool setDimension(CurveId id, int dimension);
     bool reverse(CurveId id);

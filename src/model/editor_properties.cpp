@@ -3,6 +3,7 @@
 #include "model/editor.h"
 
 #include "engine/conversion.h"
+#include "engine/hobby.h"
 #include "model/commands/set_properties_command.h"
 #include "model/commands/set_spec_command.h"
 #include "model/kind_names.h"
@@ -107,6 +108,33 @@ bool Editor::setTension(CurveId id, double tension, quint64 gesture)
     return true;
 }
 
+bool Editor::setPointTensions(CurveId id, const std::vector<int>& points, double tension, quint64 gesture)
+{
+    const CurveData* c = editable(id);
+    if (!c || c->spec.kind != CurveKind::Hobby || !(tension >= engine::minimumHobbyTension && tension <= engine::maximumHobbyTension))
+        return false;
+    const std::size_t n = c->spec.points.size();
+    CurveProperties p = propertiesOf(c->spec);
+    if (p.tensions.size() != n)
+        p.tensions.assign(n, engine::defaultHobbyTension);
+    int changed = 0;
+    for (std::size_t k = 0; k < n; ++k)
+        if (points.empty() || std::binary_search(points.begin(), points.end(), int(k))) {
+            p.tensions[k] = canonical(tension);
+            ++changed;
+        }
+    if (std::all_of(p.tensions.begin(), p.tensions.end(), [](double t) { return t == engine::defaultHobbyTension; }))
+        p.tensions.clear();  // all at the default: no list, as the file keeps it
+    if (changed == 0 || p == propertiesOf(c->spec))
+        return false;
+    const QString value = QString::number(tension, 'f', 2);
+    const QString text = points.empty() ? tr("Set tension of %1 to %2").arg(c->name, value)
+                         : points.size() == 1 ? tr("Set tension of point %1 to %2").arg(points.front()).arg(value)
+                                              : tr("Set tension of %1 points to %2").arg(changed).arg(value);
+    m_document.undoStack().push(new SetPropertiesCommand(m_document, id, p, gesture, text));
+    return true;
+}
+
 bool Editor::setEndCondition(CurveId id, bool atEnd, const engine::EndCondition& condition)
 {
     const CurveData* c = editable(id);
@@ -119,8 +147,10 @@ bool Editor::setEndCondition(CurveId id, bool atEnd, const engine::EndCondition&
     target = condition;
     target.derivative = canonical(condition.derivative);
     target.slope = canonical(condition.slope);
+    target.curl = canonical(condition.curl);
     const QString which = atEnd ? tr("end") : tr("start");
-    const QString text = condition.type == engine::EndCondition::Type::Clamped ? tr("Clamp %1 of %2").arg(which, c->name)
+    const QString text = engine::usesCurls(c->spec.kind) ? tr("Set curl at the %1 of %2 to %3").arg(which, c->name).arg(condition.curl, 0, 'g', 4)
+                         : condition.type == engine::EndCondition::Type::Clamped ? tr("Clamp %1 of %2").arg(which, c->name)
                                                                                  : tr("Make %1 of %2 natural").arg(which, c->name);
     m_document.undoStack().push(new SetPropertiesCommand(m_document, id, p, 0, text));
     return true;

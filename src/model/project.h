@@ -57,11 +57,12 @@ struct CurveProperties {
     engine::Parameterization parameterization = engine::Parameterization::Uniform;
     double tension = 0.0;
     engine::EndCondition start, end;
+    std::vector<double> tensions;  // a Hobby spline's, one a point (or none)
     friend bool operator==(const CurveProperties&, const CurveProperties&) = default;
 };
 [[nodiscard]] inline CurveProperties propertiesOf(const engine::CurveSpec& s)
 {
-    return {s.kind, s.closed, s.parameterization, s.tension, s.start, s.end};
+    return {s.kind, s.closed, s.parameterization, s.tension, s.start, s.end, s.tensions};
 }
 [[nodiscard]] inline engine::CurveSpec withProperties(engine::CurveSpec s, const CurveProperties& p)
 {
@@ -71,6 +72,7 @@ struct CurveProperties {
     s.tension = p.tension;
     s.start = p.start;
     s.end = p.end;
+    s.tensions = p.tensions;
     return s;
 }
 

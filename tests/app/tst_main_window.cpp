@@ -176,6 +176,45 @@ private slots:
         QCOMPARE(window->document().undoStack().count(), 2);
     }
 
+    // A Hobby spline's tension is the selected points' and its curls sit in the start and end
+    // rows; each edit is one undo step.
+    void hobbyTensionsAndCurlsThroughThePropertiesPanel()
+    {
+        open(QStringLiteral("chapter-catmull-rom.curves"));
+        window->selection().setCurrentCurve(curve(0).id);
+        auto* kind = window->propertiesPanel()->findChild<QComboBox*>(QStringLiteral("kind"));
+        const int hobby = kind->findData(int(engine::CurveKind::Hobby));
+        QVERIFY(hobby >= 0);
+        kind->setCurrentIndex(hobby);
+        emit kind->activated(hobby);
+        QCOMPARE(curve(0).spec.kind, engine::CurveKind::Hobby);
+        QVERIFY(window->document().solved(curve(0).id));
+        window->selection().selectPoints({2});
+        QDoubleSpinBox* spin = window->propertiesPanel()->tensionSpin();
+        QVERIFY(spin->isEnabled());
+        QCOMPARE(spin->value(), 1.0);
+        QCOMPARE(spin->minimum(), 0.75);
+        const int before = window->document().undoStack().count();
+        spin->setValue(2.5);
+        QCOMPARE(curve(0).spec.tensions, (std::vector<double>{1, 1, 2.5, 1}));
+        QCOMPARE(window->document().undoStack().text(before), QStringLiteral("Set tension of point 2 to 2.50"));
+        window->selection().selectPoints({1});
+        QCOMPARE(spin->value(), 1.0);  // the form follows the selection
+        auto* startCurl = window->propertiesPanel()->findChild<QDoubleSpinBox*>(QStringLiteral("startX"));
+        auto* startLabel = window->propertiesPanel()->findChild<QLabel*>(QStringLiteral("startLabel"));
+        QCOMPARE(startLabel->text(), QStringLiteral("Start curl"));
+        QVERIFY(!startCurl->isHidden() && startCurl->isEnabled());
+        QVERIFY(window->propertiesPanel()->findChild<QDoubleSpinBox*>(QStringLiteral("startY"))->isHidden());
+        startCurl->setValue(0.0);
+        QCOMPARE(curve(0).spec.start.curl, 0.0);
+        QCOMPARE(window->document().undoStack().count(), before + 2);
+        window->document().undoStack().undo();
+        window->document().undoStack().undo();
+        QCOMPARE(curve(0).spec.start.curl, 1.0);
+        QVERIFY(curve(0).spec.tensions.empty());
+        QCOMPARE(startCurl->value(), 1.0);
+    }
+
     void editingAPointInTheTable()
     {
         open(QStringLiteral("chapter-function-spline.curves"));

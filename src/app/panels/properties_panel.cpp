@@ -2,6 +2,7 @@
 
 #include "model/curve_status.h"
 #include "engine/continuity.h"
+#include "engine/hobby.h"
 #include "model/kind_names.h"
 #include "ui_properties_panel.h"
 
@@ -126,10 +127,15 @@ void PropertiesPanel::connectEditors()
     // a slider drag is one gesture: one undo step, the curve following live
     connect(ui.tensionSlider, &QSlider::sliderPressed, this, [this] { m_sliderGesture = m_editor.beginGesture(); });
     connect(ui.tensionSlider, &QSlider::sliderReleased, this, [this] { m_sliderGesture = 0; });
-    connect(ui.tensionSlider, &QSlider::valueChanged, this, [this, id](int v) {
-        m_editor.setTension(id(), v / 100.0, m_ui->tensionSlider->isSliderDown() ? m_sliderGesture : 0);
+    connect(ui.tensionSlider, &QSlider::valueChanged, this, [this](int v) {
+        commitTension(v / 100.0, m_ui->tensionSlider->isSliderDown() ? m_sliderGesture : 0);
     });
-    connect(ui.tensionSpin, &QDoubleSpinBox::valueChanged, this, [this, id](double v) { m_editor.setTension(id(), v); });
+    connect(ui.tensionSpin, &QDoubleSpinBox::valueChanged, this, [this](double v) { commitTension(v, 0); });
+    // a Hobby spline's tension is the selected points' (the form shows the first one's)
+    connect(&m_selection, &model::Selection::pointsSelectionChanged, this, [this] {
+        if (const model::CurveData* c = current(); c && engine::usesCurls(c->spec.kind))
+            refreshForm();
+    });
     for (bool atEnd : {false, true}) {
         connect(atEnd ? ui.endCondition : ui.startCondition, &QComboBox::activated, this, [this, atEnd] { commitEnd(atEnd); });
         for (QDoubleSpinBox* box : slopeBoxes(atEnd))
@@ -196,6 +202,11 @@ void PropertiesPanel::commitEnd(bool atEnd)
     const Ui::PropertiesPanel& ui = *m_ui;
     const std::array<QDoubleSpinBox*, 3> boxes = slopeBoxes(atEnd);
     EndCondition condition = atEnd ? c->spec.end : c->spec.start;
+    if (engine::usesCurls(c->spec.kind)) {  // the first box is the end's curl
+        condition.curl = boxes[0]->value();
+        m_editor.setEndCondition(c->id, atEnd, condition);
+        return;
+    }
     condition.type = (atEnd ? ui.endCondition : ui.startCondition)->currentIndex() == 1 ? EndCondition::Type::Clamped
                                                                                        : EndCondition::Type::Natural;
     if (c->spec.kind == CurveKind::Function)
@@ -203,6 +214,17 @@ void PropertiesPanel::commitEnd(bool atEnd)
     else
         condition.derivative = engine::Vec3(boxes[0]->value(), boxes[1]->value(), c->spec.dimension == 3 ? boxes[2]->value() : 0.0);
     m_editor.setEndCondition(c->id, atEnd, condition);
+}
+
+void PropertiesPanel::commitTension(double tension, quint64 gesture)
+{
+    const model::CurveData* c = current();
+    if (!c)
+        return;
+    if (engine::usesCurls(c->spec.kind))
+        m_editor.setPointTensions(c->id, m_selection.points(), tension, gesture);
+    else
+        m_editor.setTension(c->id, tension, gesture);
 }
 
 void PropertiesPanel::refreshForm()
@@ -226,14 +248,43 @@ void PropertiesPanel::refreshForm()
     ui.dimension->setEnabled(editable && !engine::isGraphKind(s.kind));
     ui.knots->setCurrentIndex(ui.knots->findData(int(s.parameterization)));
     ui.knots->setEnabled(editable && engine::usesParameterization(s.kind));
-    const bool cardinal = s.kind == CurveKind::Cardinal;
+    const bool cardinal = s.kind == CurveKind::Cardinal, hobby = engine::usesCurls(s.kind);
+    // cardinal: one tension in [-1, 1]; Hobby: the selected points' (else all), from 3/4 up
+    const std::vector<int>& chosen = m_selection.points();
+    const double tension = hobby ? engine::hobbyTension(s, chosen.empty() ? 0 : std::size_t(chosen.front())) : s.tension;
+    ui.tensionSlider->setRange(hobby ? 75 : -100, hobby ? 400 : 100);
+    ui.tensionSpin->setRange(hobby ? engine::minimumHobbyTension : -1.0, hobby ? 10.0 : 1.0);
     if (!ui.tensionSlider->isSliderDown())
-        ui.tensionSlider->setValue(int(std::lround(s.tension * 100)));
-    ui.tensionSpin->setValue(s.tension);
-    ui.tensionSlider->setEnabled(editable && cardinal);
-    ui.tensionSpin->setEnabled(editable && cardinal);
+        ui.tensionSlider->setValue(int(std::lround(tension * 100)));
+    ui.tensionSpin->setValue(tension);
+    ui.tensionSlider->setEnabled(editable && (cardinal || hobby));
+    ui.tensionSpin->setEnabled(editable && (cardinal || hobby));
+    const QString tensionTip = !hobby ? tr("Cardinal tension: 0 is Catmull-Rom, 1 draws straight lines")
+                               : chosen.empty() ? tr("Tension at every point (Hobby: 1 is the default; higher is tighter, at least 0.75)")
+                                                : tr("Tension at the selected points (Hobby: 1 is the default; higher is tighter, at least 0.75)");
+    ui.tensionSlider->setToolTip(tensionTip);
+    ui.tensionSpin->setToolTip(tensionTip);
+    ui.startLabel->setText(hobby ? tr("Start curl") : tr("Start"));
+    ui.endLabel->setText(hobby ? tr("End curl") : tr("End"));
+    ui.startCondition->setVisible(!hobby);
+    ui.endCondition->setVisible(!hobby);
+    if (hobby) {  // the start and end rows hold the curls: the first box each
+        for (bool atEnd : {false, true}) {
+            const EndCondition& ec = atEnd ? s.end : s.start;
+            const std::array<QDoubleSpinBox*, 3> boxes = slopeBoxes(atEnd);
+            for (int k = 0; k < 3; ++k)
+                boxes[k]->setVisible(k == 0);
+            boxes[0]->setRange(0.0, engine::maximumHobbyCurl);
+            boxes[0]->setValue(ec.curl);
+            boxes[0]->setEnabled(editable && !s.closed);
+            boxes[0]->setToolTip(atEnd ? tr("Curl at the end: 1 bends the last segment like a circular arc, 0 straightens it")
+                                       : tr("Curl at the start: 1 bends the first segment like a circular arc, 0 straightens it"));
+        }
+    }
     const bool ends = engine::usesEndConditions(s.kind) && !s.closed;
     for (bool atEnd : {false, true}) {
+        if (hobby)
+            break;
         const EndCondition& ec = atEnd ? s.end : s.start;
         QComboBox* condition = atEnd ? ui.endCondition : ui.startCondition;
         const std::array<QDoubleSpinBox*, 3> boxes = slopeBoxes(atEnd);
@@ -242,6 +293,7 @@ void PropertiesPanel::refreshForm()
         const bool clamped = ends && ec.type == EndCondition::Type::Clamped;
         const int shown = s.kind == CurveKind::Function ? 1 : s.dimension;
         for (int k = 0; k < 3; ++k) {
+            boxes[k]->setRange(-1e9, 1e9);
             boxes[k]->setVisible(k < shown);
             boxes[k]->setEnabled(editable && clamped);
             boxes[k]->setValue(s.kind == CurveKind::Function ? ec.slope : ec.derivative[k]);

@@ -60,6 +60,7 @@ private:
     // 2-D on a curve with z off the plane: asks first (Flatten / Cancel); true to go on.
     bool confirmFlattening();
     void commitEnd(bool atEnd);
+    void commitTension(double tension, quint64 gesture);  // cardinal's, or the selected points' of a Hobby spline
     [[nodiscard]] const model::CurveData* current() const;
     [[nodiscard]] std::array<QDoubleSpinBox*, 3> slopeBoxes(bool atEnd) const;  // x, y, z of a clamped end
 
