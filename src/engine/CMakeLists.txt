@@ -8,6 +8,7 @@ add_library(curves_engine STATIC
     bspline.cpp
     chapter_system.cpp
     chapter_system_graph.cpp
+    chapter_system_hobby.cpp
     chapter_system_spline.cpp
     continuity.cpp
     conversion.cpp

@@ -48,6 +48,7 @@ std::vector<SystemForm> chapterForms(CurveKind kind)
     case CurveKind::Polynomial: return {SystemForm::Vandermonde};
     case CurveKind::Function: return {SystemForm::GlobalCubic, SystemForm::ParameterizedCubic};
     case CurveKind::Natural: return {SystemForm::ParameterizedCubic};
+    case CurveKind::Hobby: return {SystemForm::HobbyAngles};
     default: return {SystemForm::HermiteBasis};
     }
 }
@@ -64,6 +65,7 @@ std::optional<LinearSystem> chapterSystem(const CurveSpec& spec, SystemForm form
     case SystemForm::GlobalCubic: return detail::globalCubic(spec);
     case SystemForm::ParameterizedCubic: return detail::parameterizedCubic(spec);
     case SystemForm::HermiteBasis: return detail::hermiteBasis(spec);
+    case SystemForm::HobbyAngles: return detail::hobbyAngles(spec);
     }
     return std::nullopt;
 }

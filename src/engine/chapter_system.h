@@ -6,6 +6,7 @@
 //   GlobalCubic         14.2  function: f_i(x) = a_i + b_i x + c_i x² + d_i x³, 4 unknowns a segment
 //   ParameterizedCubic  14.3  function, natural: f_i(t) = y_i + b_i t + c_i t² + d_i t³, 3 unknowns
 //   HermiteBasis        14.5  local kinds: per segment [1 0 0 0; 1 1 1 1; 0 1 0 0; 0 1 2 3]
+//   HobbyAngles               hobby (not the chapter's): the tridiagonal system for the angles θ_k
 // Rows follow the chapter's order (docs/engine.md), with the errata's corrections.
 
 #include "engine/curve_spec.h"
@@ -18,7 +19,7 @@
 
 namespace curves::engine {
 
-enum class SystemForm { Vandermonde, GlobalCubic, ParameterizedCubic, HermiteBasis };
+enum class SystemForm { Vandermonde, GlobalCubic, ParameterizedCubic, HermiteBasis, HobbyAngles };
 
 struct LinearSystem {
     SystemForm form = SystemForm::Vandermonde;

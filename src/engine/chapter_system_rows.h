@@ -43,5 +43,6 @@ LinearSystem vandermonde(const CurveSpec& spec);
 LinearSystem globalCubic(const CurveSpec& spec);
 LinearSystem parameterizedCubic(const CurveSpec& spec);
 LinearSystem hermiteBasis(const CurveSpec& spec);
+LinearSystem hobbyAngles(const CurveSpec& spec);
 
 }  // namespace curves::engine::detail

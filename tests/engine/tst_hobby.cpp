@@ -7,6 +7,7 @@
 // MetaPost computed in doubles, 1e-4 where it had to use its scaled numbers (an open end whose
 // first segment has a tension other than 1, which MetaPost 2.02's doubles solve wrongly).
 
+#include "engine/chapter_system.h"
 #include "engine/hobby.h"
 #include "engine/validate.h"
 #include "support/engine_support.h"
@@ -222,6 +223,28 @@ private slots:
             QVERIFY(std::abs(r.rhs - (-2 * s.psi[k] / a - s.psi[k + 1] / b)) <= 1e-14 * (1 / a + 1 / b));
             // and the solution satisfies it
             QVERIFY(std::abs(r.sub * s.theta[k - 1] + r.diag * s.theta[k] + r.sup * s.theta[k + 1] - r.rhs) <= 1e-13 * r.diag);
+        }
+    }
+
+    // The Equations panel's form of it: the same rows, densely; solved, the same angles.
+    void theDenseSystemGivesTheSameAngles()
+    {
+        std::mt19937_64 rng(9);
+        for (bool closed : {false, true}) {
+            CurveSpec spec = hobby(curves::test::randomPath(rng, 9, 2), closed);
+            spec.tangents.assign(9, Vec3::Zero());
+            spec.tangents[4] = Vec3(1, 2, 0);
+            spec.start.curl = 0.5;
+            const auto system = chapterSystem(spec, SystemForm::HobbyAngles);
+            QVERIFY(system);
+            QCOMPARE(chapterForms(CurveKind::Hobby), std::vector<SystemForm>{SystemForm::HobbyAngles});
+            const Eigen::MatrixXd theta = solveDense(*system);
+            const HobbySolution s = solveHobby(spec);
+            for (int k = 0; k < 9; ++k)
+                QVERIFY(std::abs(theta(k, 0) - s.theta[std::size_t(k)]) <= 1e-12);
+            QCOMPARE(QString::fromStdString(system->rowLabels[4]), QStringLiteral("direction at p4"));
+            QCOMPARE(QString::fromStdString(system->rowLabels[3]), QStringLiteral("mock curvature at p3"));
+            QCOMPARE(QString::fromStdString(system->rowLabels[0]), closed ? QStringLiteral("mock curvature at p0") : QStringLiteral("curl 0.5 at p0"));
         }
     }
 

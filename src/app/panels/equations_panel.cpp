@@ -37,6 +37,7 @@ QString formName(engine::SystemForm form)
     case engine::SystemForm::GlobalCubic: return tr("Cubics in x, 4 unknowns a segment (14.2)");
     case engine::SystemForm::ParameterizedCubic: return tr("Parameterized, 3 unknowns a segment (14.3)");
     case engine::SystemForm::HermiteBasis: return tr("Hermite basis per segment (14.5)");
+    case engine::SystemForm::HobbyAngles: return tr("Hobby's angles, one unknown a point");
     }
     return {};
 }
