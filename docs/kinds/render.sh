@@ -17,3 +17,4 @@ render catmull-rom chapter-catmull-rom
 render cardinal cardinal-tension
 render bezier bezier-outline
 render bspline bspline-outline
+render hobby looks-right
