@@ -278,6 +278,20 @@ void MainWindow::showContextMenu(const QPoint& screenPos, model::CurveId curve, 
         menu.addMenu(m_ui->menuTransform);
         if (c->spec.kind == engine::CurveKind::Bezier)
             menu.addMenu(m_ui->menuNodeType);
+        if (engine::takesGivenDirections(c->spec.kind)) {  // Hobby: the curve's direction here, kept or let go
+            const bool given = std::size_t(point) < c->spec.tangents.size() && !c->spec.tangents[std::size_t(point)].isZero();
+            QAction* direction = menu.addAction(given ? tr("Free the Direction Here") : tr("Fix the Direction Here"), this, [this, curve, point, given] {
+                const engine::PiecewiseCurve* solved = m_document.solved(curve);
+                if (given || !solved || solved->segmentCount() == 0) {
+                    m_editor.setGivenDirection(curve, point, engine::Vec3::Zero());
+                    return;
+                }
+                const int last = solved->segmentCount() - 1;
+                m_editor.setGivenDirection(curve, point, point <= last ? solved->derivative(point, 0.0) : solved->derivative(last, 1.0));
+            });
+            direction->setObjectName(QStringLiteral("actionGivenDirection"));
+            direction->setEnabled(!c->locked && (given || m_document.solved(curve)));
+        }
     } else if (c) {
         QAction* insert = menu.addAction(tr("Insert Point Here"), this, [this, curve, segment, t] {
             if (auto index = m_editor.insertPointOnCurve(curve, segment, t))

@@ -58,6 +58,9 @@ public:
     bool setClosed(CurveId id, bool closed);
     bool setParameterization(CurveId id, engine::Parameterization p);
     bool setTension(CurveId id, double tension, quint64 gesture = 0);
+    // A Hobby spline's direction at a point: fixed along `direction` (its length is kept for the
+    // handle, not used by the curve), or free again when it is zero.
+    bool setGivenDirection(CurveId id, int index, const engine::Vec3& direction);
     // A Hobby spline's tension at `points` (every point when empty), in [3/4, 10^4].
     bool setPointTensions(CurveId id, const std::vector<int>& points, double tension, quint64 gesture = 0);
     bool setEndCondition(CurveId id, bool atEnd, const engine::EndCondition& condition);

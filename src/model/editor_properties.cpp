@@ -108,6 +108,24 @@ bool Editor::setTension(CurveId id, double tension, quint64 gesture)
     return true;
 }
 
+bool Editor::setGivenDirection(CurveId id, int index, const Vec3& direction)
+{
+    const CurveData* c = editable(id);
+    if (!c || !engine::takesGivenDirections(c->spec.kind) || index < 0 || index >= int(c->spec.points.size()) || !direction.allFinite())
+        return false;
+    engine::CurveSpec spec = c->spec;
+    spec.tangents.resize(spec.points.size(), Vec3::Zero());
+    const Vec3 planar(direction.x(), direction.y(), 0.0);
+    if (spec.tangents[std::size_t(index)] == planar)
+        return false;
+    spec.tangents[std::size_t(index)] = planar;
+    if (std::all_of(spec.tangents.begin(), spec.tangents.end(), [](const Vec3& d) { return d.isZero(); }))
+        spec.tangents.clear();  // every point free: no list, as the file keeps it
+    const QString text = planar.isZero() ? tr("Free the direction at point %1").arg(index) : tr("Fix the direction at point %1").arg(index);
+    m_document.undoStack().push(new SetSpecCommand(m_document, id, std::move(spec), text));
+    return true;
+}
+
 bool Editor::setPointTensions(CurveId id, const std::vector<int>& points, double tension, quint64 gesture)
 {
     const CurveData* c = editable(id);

@@ -100,15 +100,32 @@ bool HandlesItem::crowdedAt(const model::CurveData& c, int index) const
     return neighboured && !m_selection.isSelected(index);
 }
 
+namespace {
+
+// A tangent knob at point i: every Hermite point has one, a Hobby point where its direction is given.
+bool hasKnob(const engine::CurveSpec& spec, std::size_t i)
+{
+    if (i >= spec.tangents.size())
+        return false;
+    return spec.kind == CurveKind::Hermite || (engine::takesGivenDirections(spec.kind) && !spec.tangents[i].isZero());
+}
+
+bool hasKnobs(const engine::CurveSpec& spec)
+{
+    return spec.kind == CurveKind::Hermite || engine::takesGivenDirections(spec.kind);
+}
+
+}  // namespace
+
 void HandlesItem::cache(std::size_t first, std::size_t last)
 {
     const model::CurveData* c = data();
     const auto& points = c->spec.points;
-    const bool hermite = c->spec.kind == CurveKind::Hermite;
+    const bool knobs = hasKnobs(c->spec);
     for (std::size_t i = first; i <= last && i < points.size(); ++i) {
         m_points[i] = m_view->toScene(points[i]);
-        if (hermite)
-            m_knobs[i] = i < c->spec.tangents.size() ? tangentKnob(points[i], c->spec.tangents[i], *m_view) : m_points[i];
+        if (knobs)
+            m_knobs[i] = hasKnob(c->spec, i) ? tangentKnob(points[i], c->spec.tangents[i], *m_view) : m_points[i];
     }
 }
 
@@ -117,14 +134,14 @@ void HandlesItem::refresh()
     const model::CurveData* c = data();
     const std::size_t n = c ? c->spec.points.size() : 0;
     m_points.assign(n, QPointF());
-    m_knobs.assign(c && c->spec.kind == CurveKind::Hermite ? n : 0, QPointF());  // other kinds have none
+    m_knobs.assign(c && hasKnobs(c->spec) ? n : 0, QPointF());  // other kinds have none
     QRectF r;
     if (n > 0) {
         cache(0, n - 1);
         const auto& spec = c->spec;
         engine::Box box = engine::boundingBox(std::span<const engine::Vec3>(spec.points));
-        if (spec.kind == CurveKind::Hermite)  // the tangent knobs, at p + m / 3
-            for (std::size_t i = 0; i < n && i < spec.tangents.size(); ++i)
+        for (std::size_t i = 0; i < n; ++i)  // the tangent knobs, at p + m / 3
+            if (hasKnob(spec, i))
                 box.include(engine::Vec3(spec.points[i] + spec.tangents[i] / 3.0));
         const double pad = 2 * hitPixels * m_pixel;
         r = m_view->sceneRect(box).adjusted(-pad, -pad, pad, pad);
@@ -196,10 +213,9 @@ std::optional<HandleRef> HandlesItem::handleAt(const QPointF& scenePos) const
     for (std::size_t i = 0; i < points.size(); ++i)
         if (!crowdedAt(*c, int(i)))  // what is not drawn is not grabbed
             consider(m_view->toScene(points[i]), {HandleRef::Kind::Point, int(i)});
-    if (c->spec.kind == CurveKind::Hermite)
-        for (std::size_t i = 0; i < c->spec.tangents.size() && i < points.size(); ++i)
-            if (!crowdedAt(*c, int(i)))
-                consider(tangentKnob(points[i], c->spec.tangents[i], *m_view), {HandleRef::Kind::Tangent, int(i)});
+    for (std::size_t i = 0; i < points.size(); ++i)
+        if (hasKnob(c->spec, i) && !crowdedAt(*c, int(i)))
+            consider(tangentKnob(points[i], c->spec.tangents[i], *m_view), {HandleRef::Kind::Tangent, int(i)});
     return found;
 }
 
@@ -263,9 +279,9 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
                 const auto anchor = std::size_t(engine::anchorOf(spec, int(i)));
                 drawIfExposed(at(i), at(anchor));
             }
-    } else if (spec.kind == CurveKind::Hermite) {
-        for (std::size_t i = 0; i < points.size() && i < spec.tangents.size(); ++i)
-            if (!crowdedAt(*c, int(i)))
+    } else if (hasKnobs(spec)) {
+        for (std::size_t i = 0; i < points.size(); ++i)
+            if (hasKnob(spec, i) && !crowdedAt(*c, int(i)))
                 drawIfExposed(m_view->toScene(points[i]), tangentKnob(points[i], spec.tangents[i], *m_view));
     }
     const double r = markerPixels * pixel;
@@ -281,7 +297,7 @@ void HandlesItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* optio
             painter->drawEllipse(q, size * 0.85, size * 0.85);
         else
             handle_style::drawPointMark(*painter, spec, std::size_t(i), q, size);
-        if (spec.kind == CurveKind::Hermite && std::size_t(i) < spec.tangents.size()) {
+        if (hasKnob(spec, std::size_t(i))) {
             const bool knobHovered = m_hovered && m_hovered->kind == HandleRef::Kind::Tangent && m_hovered->index == i;
             painter->setPen(pen(knobHovered ? hoverColor : controlColor, 1.2));
             painter->setBrush(QColor(255, 255, 255));

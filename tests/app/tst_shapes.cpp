@@ -9,6 +9,7 @@
 #include "app/transform_dialog.h"
 #include "view/curve_scene.h"
 #include "view/curve_view.h"
+#include "view/handles_item.h"
 #include "view/snap_mark_item.h"
 #include "view/transform_frame_item.h"
 #include "engine/analysis.h"
@@ -209,6 +210,55 @@ private slots:
         w->document().undoStack().undo();
         QCOMPARE(w->document().curveCount(), 1);
         QCOMPARE(w->document().curve(id)->spec.points.size(), std::size_t(7));
+        test::closeWindow(w);
+    }
+
+    // A Hobby spline: right-click a point, Fix the Direction Here keeps the curve's direction
+    // there and gives it a handle; dragging the handle turns the curve; Free lets it go again.
+    void aHobbyDirectionFromTheContextMenuAndItsHandle()
+    {
+        auto w = test::shownWindow();
+        QVERIFY(w);
+        const auto id = w->editor().addCurve(CurveKind::Hobby, {{0, 0, 0}, {20, 15, 0}, {40, 0, 0}, {60, 10, 0}});
+        w->selection().setCurrentCurve(id);
+        press(*w, "actionZoomToFit");
+        const auto chooseFromMenu = [&](const QString& text) {
+            const QPoint at = test::toViewport(*w, w->document().curve(id)->spec.points[1]);
+            QString seen;
+            QTimer::singleShot(50, [&seen, text] {
+                auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+                if (!menu)
+                    return;
+                for (QAction* a : menu->actions()) {
+                    seen += a->text() + QLatin1Char('|');
+                    if (a->text() == text)
+                        a->trigger();
+                }
+                menu->close();
+            });
+            QContextMenuEvent event(QContextMenuEvent::Mouse, at, w->canvas()->viewport()->mapToGlobal(at));
+            QApplication::sendEvent(w->canvas()->viewport(), &event);
+            return seen;
+        };
+        const Vec3 before = w->document().solved(id)->derivative(1, 0.0);
+        QVERIFY(chooseFromMenu(QStringLiteral("Fix the Direction Here")).contains(QStringLiteral("Fix the Direction Here")));
+        const auto& spec = w->document().curve(id)->spec;
+        QCOMPARE(spec.tangents.size(), std::size_t(4));
+        QVERIFY((spec.tangents[1] - before).norm() <= 1e-12 * before.norm());
+        QVERIFY(spec.tangents[0].isZero() && spec.tangents[2].isZero());
+        QVERIFY((w->document().solved(id)->derivative(1, 0.0) - before).norm() <= 1e-9 * before.norm());  // the same curve
+        // its handle, at p + m/3, turns the direction
+        const QPoint knob = w->canvas()->mapFromScene(view::HandlesItem::tangentKnob(spec.points[1], spec.tangents[1], w->scene()->projection()));
+        test::drag(w->canvas()->viewport(), knob, knob + QPoint(0, 30));
+        const Vec3 turned = w->document().curve(id)->spec.tangents[1];
+        QVERIFY(turned.y() < spec.points[1].y() + before.y() && std::abs(turned.normalized().dot(before.normalized())) < 0.99);
+        const Vec3 leaving = w->document().solved(id)->derivative(1, 0.0);
+        const Vec3 a = leaving.normalized(), b = turned.normalized();
+        QVERIFY(std::abs(a.x() * b.y() - a.y() * b.x()) <= 1e-12 && a.dot(b) > 0);  // along it
+        QVERIFY(chooseFromMenu(QStringLiteral("Free the Direction Here")).contains(QStringLiteral("Free the Direction Here")));
+        QVERIFY(w->document().curve(id)->spec.tangents.empty());
+        w->document().undoStack().undo();
+        QCOMPARE(w->document().curve(id)->spec.tangents[1], turned);
         test::closeWindow(w);
     }
 
