@@ -5,6 +5,7 @@
 // extent (SciPy solves the same banded system by a different route).
 
 #include "support/engine_support.h"
+#include "support/reference_lines.h"
 
 #include <QFile>
 
@@ -38,16 +39,8 @@ std::string value(const std::string& header, const std::string& key)
 
 std::vector<GoldenCase> readGolden(const QString& path)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly | QIODevice::Text))
-        return {};
     std::vector<GoldenCase> cases;
-    std::istringstream all(file.readAll().toStdString());
-    std::string line;
-    while (std::getline(all, line)) {
-        std::istringstream in(line);
-        std::string word;
-        in >> word;
+    curves::test::forEachReferenceLine(path, [&](const std::string& word, std::istringstream& in, const std::string& line) {
         if (word == "case") {
             GoldenCase c;
             in >> c.name;
@@ -74,7 +67,7 @@ std::vector<GoldenCase> readGolden(const QString& path)
             s.p = readVec(in, cases.back().spec.dimension);
             cases.back().samples.push_back(s);
         }
-    }
+    });
     return cases;
 }
 

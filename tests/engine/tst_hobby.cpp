@@ -11,8 +11,7 @@
 #include "engine/hobby.h"
 #include "engine/validate.h"
 #include "support/engine_support.h"
-
-#include <QFile>
+#include "support/reference_lines.h"
 
 #include <Eigen/Geometry>
 
@@ -34,16 +33,9 @@ struct ReferenceCase {
 
 std::vector<ReferenceCase> readReference()
 {
-    QFile file(QStringLiteral(CURVES_TEST_DATA "/golden/hobby_metapost.txt"));
-    if (!file.open(QIODevice::ReadOnly | QIODevice::Text))
-        return {};
     std::vector<ReferenceCase> cases;
-    std::istringstream all(file.readAll().toStdString());
-    std::string line;
-    while (std::getline(all, line)) {
-        std::istringstream in(line);
-        std::string word;
-        in >> word;
+    curves::test::forEachReferenceLine(QStringLiteral(CURVES_TEST_DATA "/golden/hobby_metapost.txt"),
+                                       [&](const std::string& word, std::istringstream& in, const std::string&) {
         if (word == "case") {
             ReferenceCase c;
             std::string closed, curl, numbers, tolerance;
@@ -74,7 +66,7 @@ std::vector<ReferenceCase> readReference()
             }
             cases.back().pieces.push_back(z);
         }
-    }
+    });
     return cases;
 }
 
