@@ -119,7 +119,6 @@ HobbyRow rowAt(const CurveSpec& spec, const Geometry& g, std::size_t k)
     RowSum sum;
     const double tension = hobbyTension(spec, k);
     const bool hasBefore = g.closed || k > 0, hasAfter = g.closed || k + 1 < g.n;
-    // ψ of the point a segment arrives at (0 at an open end)
     if (hasBefore && hasAfter) {  // κ⁻_k - κ⁺_k = 0
         const std::size_t before = g.previous(k), after = g.next(k);
         const Bends in = bendsOf(g.chord[before], hobbyTension(spec, before), tension);
