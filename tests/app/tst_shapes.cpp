@@ -56,6 +56,27 @@ void press(app::MainWindow& w, const char* action)
     QTest::keySequence(&w, test::action(w, action)->shortcut());
 }
 
+// Opens the canvas's context menu at `at`, triggers the action named `text` if it is there, and
+// returns the names of every action the menu showed, separated by '|'.
+QString chooseFromContextMenu(app::MainWindow& w, const QPoint& at, const QString& text)
+{
+    QString seen;
+    QTimer::singleShot(50, [&seen, text] {
+        auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+        if (!menu)
+            return;
+        for (QAction* a : menu->actions()) {
+            seen += a->text() + QLatin1Char('|');
+            if (a->text() == text)
+                a->trigger();
+        }
+        menu->close();
+    });
+    QContextMenuEvent event(QContextMenuEvent::Mouse, at, w.canvas()->viewport()->mapToGlobal(at));
+    QApplication::sendEvent(w.canvas()->viewport(), &event);
+    return seen;
+}
+
 // The centre of a curve's tight bounding box.
 Vec3 centreOf(app::MainWindow& w, model::CurveId id)
 {
@@ -223,22 +244,7 @@ private slots:
         w->selection().setCurrentCurve(id);
         press(*w, "actionZoomToFit");
         const auto chooseFromMenu = [&](const QString& text) {
-            const QPoint at = test::toViewport(*w, w->document().curve(id)->spec.points[1]);
-            QString seen;
-            QTimer::singleShot(50, [&seen, text] {
-                auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
-                if (!menu)
-                    return;
-                for (QAction* a : menu->actions()) {
-                    seen += a->text() + QLatin1Char('|');
-                    if (a->text() == text)
-                        a->trigger();
-                }
-                menu->close();
-            });
-            QContextMenuEvent event(QContextMenuEvent::Mouse, at, w->canvas()->viewport()->mapToGlobal(at));
-            QApplication::sendEvent(w->canvas()->viewport(), &event);
-            return seen;
+            return chooseFromContextMenu(*w, test::toViewport(*w, w->document().curve(id)->spec.points[1]), text);
         };
         const Vec3 before = w->document().solved(id)->derivative(1, 0.0);
         QVERIFY(chooseFromMenu(QStringLiteral("Fix the Direction Here")).contains(QStringLiteral("Fix the Direction Here")));
@@ -272,20 +278,7 @@ private slots:
         press(*w, "actionZoomToFit");
         const Vec3 onCurve = w->document().solved(id)->point(0, 0.5);
         const QPoint at = test::toViewport(*w, onCurve);
-        QString seen;
-        QTimer::singleShot(50, [&seen] {
-            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
-            if (!menu)
-                return;
-            for (QAction* a : menu->actions()) {
-                seen += a->text() + QLatin1Char('|');
-                if (a->text() == QStringLiteral("Split Here"))
-                    a->trigger();
-            }
-            menu->close();
-        });
-        QContextMenuEvent event(QContextMenuEvent::Mouse, at, w->canvas()->viewport()->mapToGlobal(at));
-        QApplication::sendEvent(w->canvas()->viewport(), &event);
+        const QString seen = chooseFromContextMenu(*w, at, QStringLiteral("Split Here"));
         QVERIFY2(seen.contains(QStringLiteral("Split Here")), qPrintable(seen));
         QCOMPARE(w->document().curveCount(), 2);
         const Vec3 cut = w->document().curveAt(1).spec.points.front();
